@@ -8,6 +8,7 @@
 
 #include "bridge/halting_base.hpp"
 #include "planner/planner.hpp"
+#include "sim/executive.hpp"
 #include "sim/planner_lock.hpp"
 #include "sim/planning_loop.hpp"
 
@@ -23,17 +24,6 @@ std::string fmt(const char* f, double a, double b = 0.0) {
   char buf[160];
   std::snprintf(buf, sizeof buf, f, a, b);
   return buf;
-}
-
-planner::Planner make_planner(const sim::Scenario& sc) {
-  const planner::RobotModel model{sc.robot.shape.footprint(), sc.robot.limits, sc.robot.wheel_base};
-  planner::Task task;
-  task.region = Vec2(sc.world.size[0], sc.world.size[1]);
-  task.goal = sc.robot.goal;
-  task.has_goal_theta = sc.robot.has_goal_theta;
-  task.goal_theta = sc.robot.goal_theta;
-  task.goal_tolerance = sc.robot.goal_tolerance;
-  return planner::Planner(sc.planner, model, task, sc.seed);
 }
 
 /// The cycles' shared state: the planner fault raised by any thread.
@@ -121,7 +111,7 @@ BridgeReport run_wall_clock(Base& outer, const sim::Scenario& sc, const WallCloc
     }
   }
 
-  planner::Planner planner = make_planner(sc);
+  planner::Planner planner = sim::make_planner(sc);
   sim::PlannerLock lock;
   Fault fault;
   const double t0 = steady_seconds();  // the planner's t = 0

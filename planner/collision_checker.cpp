@@ -9,10 +9,16 @@ CollisionResult check_collisions(const Trajectory& traj, double t_a, double t_b,
                                  const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q) {
   CollisionResult r;
   t_b_standing = std::max(t_b, t_b_standing);
-  if (obstacles.empty() || !(t_b >= t_a)) return r;
+  const bool bounded = std::isfinite(q.lo.x()) || std::isfinite(q.lo.y()) || std::isfinite(q.hi.x()) ||
+                       std::isfinite(q.hi.y());
+  if ((obstacles.empty() && !bounded) || !(t_b >= t_a)) return r;
   const double goal_r2 = q.goal_radius * q.goal_radius;
   for (const TrajectoryState& s : traj.samples_between(t_a, t_b_standing)) {
     if (q.goal_radius >= 0.0 && (s.position() - q.goal).squaredNorm() <= goal_r2) return r;
+    if (s.x < q.lo.x() || s.y < q.lo.y() || s.x > q.hi.x() || s.y > q.hi.y()) {
+      r.time = s.t;
+      return r;
+    }
     const Pose robot{s.x, s.y, s.theta};
     for (const PredictedObstacle& o : obstacles) {
       const bool standing = o.prediction.motion() == Prediction::Motion::standing;

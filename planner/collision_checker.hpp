@@ -24,6 +24,9 @@ struct CollisionQuery {
   bool exact{false};          ///< exact polygons instead of circumcircles
   Vec2 goal{0.0, 0.0};        ///< the run ends once the robot's centre is within goal_radius of it [m]
   double goal_radius{-1.0};   ///< [m]; negative: no goal, check the whole span
+  /// Where the robot's centre may be: a sample outside [lo, hi] collides with the world's edge.
+  Vec2 lo{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  Vec2 hi{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
 };
 
 /// What check_collisions() found.
@@ -39,8 +42,8 @@ struct CollisionResult {
 CollisionResult check_collisions(const Trajectory& traj, double t_a, double t_b, double t_b_standing,
                                  const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q);
 
-/// Time of the first sample of `traj` in [t_a, t_b] at which the robot overlaps an obstacle's
-/// prediction, grown by margin + margin_growth (t - t_sensed) (each obstacle only up to its
+/// Time of the first sample of `traj` in [t_a, t_b] at which the robot's centre is outside
+/// [q.lo, q.hi] or the robot overlaps an obstacle's prediction, grown by margin + margin_growth (t - t_sensed) (each obstacle only up to its
 /// prediction's horizon); +inf when there is none, or when the robot reaches the goal region
 /// first (nothing after it matters).
 double first_collision(const Trajectory& traj, double t_a, double t_b, const std::vector<PredictedObstacle>& obstacles,

@@ -72,6 +72,11 @@ class Planner::Impl {
     query.goal = t.goal;
     query.goal_radius = t.goal_tolerance;
     query.exact = p.collision.exact_footprints;
+    // The centre stays a footprint's radius inside the free space around the region (never
+    // less than the region itself: a robot may start or aim near a wall).
+    const double m = std::max(0.0, t.region_margin - r.footprint.radius);
+    query.lo = Vec2(-m, -m);
+    query.hi = t.region + Vec2(m, m);
   }
 
   PlannerParams params;

@@ -8,6 +8,7 @@
 // The simulator's executive calls it in lockstep; the bridge from wall-clock threads
 // (serialised by the caller).
 
+#include <limits>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -31,6 +32,9 @@ struct Task {
   bool has_goal_theta{false};   ///< goal heading is a soft preference when set
   double goal_theta{0.0};       ///< [rad]
   double goal_tolerance{0.2};   ///< goal reached within this distance of the centre [m]
+  /// Free space around the region the robot may use (the world's margin; 0 inside walls): a
+  /// trajectory on which the robot's footprint leaves it collides with the world's edge [m].
+  double region_margin{std::numeric_limits<double>::infinity()};
 };
 
 /// One obstacle as the robot receives it from the obstacle's own broadcast.

@@ -28,6 +28,18 @@ double seconds_since(Clock::time_point t0) {
 
 }  // namespace
 
+planner::Planner make_planner(const Scenario& sc) {
+  const planner::RobotModel model{sc.robot.shape.footprint(), sc.robot.limits, sc.robot.wheel_base};
+  planner::Task task;
+  task.region = Vec2(sc.world.size[0], sc.world.size[1]);
+  task.region_margin = sc.world.walls ? 0.0 : sc.world.margin;
+  task.goal = sc.robot.goal;
+  task.has_goal_theta = sc.robot.has_goal_theta;
+  task.goal_theta = sc.robot.goal_theta;
+  task.goal_tolerance = sc.robot.goal_tolerance;
+  return planner::Planner(sc.planner, model, task, sc.seed);
+}
+
 RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   const auto wall0 = Clock::now();
   RunResult result;
@@ -44,14 +56,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   for (std::size_t i = 0; i < sc.obstacles.size(); ++i) scripts.emplace_back(sc.obstacles[i], sc.seed, i);
   Odometry odometry(sc.robot.start, sc.robot.motion_error.odometry, Rng::stream(sc.seed, 2));
 
-  planner::RobotModel model{sc.robot.shape.footprint(), sc.robot.limits, sc.robot.wheel_base};
-  planner::Task task;
-  task.region = Vec2(sc.world.size[0], sc.world.size[1]);
-  task.goal = sc.robot.goal;
-  task.has_goal_theta = sc.robot.has_goal_theta;
-  task.goal_theta = sc.robot.goal_theta;
-  task.goal_tolerance = sc.robot.goal_tolerance;
-  planner::Planner planner(sc.planner, model, task, sc.seed);
+  planner::Planner planner = make_planner(sc);
 
   for (int i = 0; i < n; ++i) {
     rec.names.push_back(world.name(i));

@@ -30,4 +30,8 @@ struct RunResult {
 /// Run one scenario from start to goal, collision or timeout.
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options = {});
 
+/// The scenario's planner: its robot, goal, region (with the world's free margin, none inside
+/// walls), parameters and seed; the simulator and the bridge both plan with it.
+planner::Planner make_planner(const Scenario& scenario);
+
 }  // namespace ramp::sim

@@ -92,6 +92,21 @@ TEST_CASE("nothing after the goal region counts, and the clearance is the smalle
   CHECK(r.clearance == Approx(2.0 - 0.78 - 0.4).margin(1e-9));
 }
 
+TEST_CASE("leaving the world's free space collides, with or without obstacles", "[collision]") {
+  const Trajectory tr = straight_line(10.0);
+  Footprint robot;
+  robot.circle = true;
+  robot.radius = 0.2;
+  CollisionQuery q;
+  q.robot = &robot;
+  CHECK(std::isinf(first_collision(tr, 0.0, 10.0, {}, q)));
+  q.hi = Vec2(1.0, 5.0);  // x = 0.3 t passes 1.0 at t = 3.33 s
+  CHECK(first_collision(tr, 0.0, 10.0, {}, q) == Approx(3.4).margin(1e-9));
+  const std::vector<PredictedObstacle> far{obstacle(0.0, 3.0, 0.0, 0.0)};
+  CHECK(first_collision(tr, 0.0, 10.0, far, q) == Approx(3.4).margin(1e-9));
+  CHECK(std::isinf(first_collision(tr, 0.0, 3.3, {}, q)));  // only within [t_a, t_b]
+}
+
 TEST_CASE("replacement: never the best or the kept one, infeasible only for infeasible, fitter than the worst",
           "[population]") {
   std::vector<Member> pop(4);

@@ -32,3 +32,11 @@ TEST_CASE("two runs in one process give equal hashes; another seed of an S-motio
   const auto r3 = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=direct", "duration=20", "seed=2"}));
   CHECK(r3.summary.trace_hash != r1.summary.trace_hash);
 }
+
+TEST_CASE("golden trace hash of the paper scenario with the RAMP-H planner", "[determinism]") {
+  // The planner's golden: update only for a deliberate change of the planner's behaviour.
+  const auto r = run_scenario(load("paper-three-dynamic.yaml"));
+  CHECK(r.summary.trace_hash == "1a19292938e0e0c4");
+  const auto h = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=holonomic"}));
+  CHECK(h.summary.trace_hash == "6da0ed9d100b3b98");
+}
