@@ -24,6 +24,13 @@ Trajectory straight_line(double seconds) {
   tr.finish(0.1);
   return tr;
 }
+/// The robot of these tests: a circle of radius 0.2 m.
+Footprint circle_robot() {
+  Footprint f;
+  f.circle = true;
+  f.radius = 0.2;
+  return f;
+}
 PredictedObstacle obstacle(double x, double y, double v, double theta, double radius = 0.2) {
   BodyState b;
   b.pose = {x, y, theta};
@@ -38,9 +45,7 @@ PredictedObstacle obstacle(double x, double y, double v, double theta, double ra
 
 TEST_CASE("first collision where the circles meet, in the same time step", "[collision]") {
   const Trajectory tr = straight_line(10.0);
-  Footprint robot;
-  robot.circle = true;
-  robot.radius = 0.2;
+  const Footprint robot = circle_robot();
   CollisionQuery q;
   q.robot = &robot;
   // standing at x = 2: centres 0.4 apart when the robot is at x = 1.6, at t = 5.33 s
@@ -58,9 +63,7 @@ TEST_CASE("first collision where the circles meet, in the same time step", "[col
 
 TEST_CASE("a moving obstacle is checked within its prediction's horizon, margin growing", "[collision]") {
   const Trajectory tr = straight_line(20.0);
-  Footprint robot;
-  robot.circle = true;
-  robot.radius = 0.2;
+  const Footprint robot = circle_robot();
   CollisionQuery q;
   q.robot = &robot;
   // coming down the y axis at x = 3 toward the line: at y = 0 after 10 s, beyond the 5 s horizon
@@ -78,9 +81,7 @@ TEST_CASE("a moving obstacle is checked within its prediction's horizon, margin 
 
 TEST_CASE("nothing after the goal region counts, and the clearance is the smallest gap", "[collision]") {
   const Trajectory tr = straight_line(10.0);
-  Footprint robot;
-  robot.circle = true;
-  robot.radius = 0.2;
+  const Footprint robot = circle_robot();
   CollisionQuery q;
   q.robot = &robot;
   q.goal = Vec2(1.0, 0.0);
@@ -94,9 +95,7 @@ TEST_CASE("nothing after the goal region counts, and the clearance is the smalle
 
 TEST_CASE("leaving the world's free space collides, with or without obstacles", "[collision]") {
   const Trajectory tr = straight_line(10.0);
-  Footprint robot;
-  robot.circle = true;
-  robot.radius = 0.2;
+  const Footprint robot = circle_robot();
   CollisionQuery q;
   q.robot = &robot;
   CHECK(std::isinf(first_collision(tr, 0.0, 10.0, {}, q)));

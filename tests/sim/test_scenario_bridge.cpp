@@ -15,10 +15,7 @@ using namespace ramp::sim::test;
 namespace {
 
 // Lines 1-7: a valid scenario with two moving obstacles and a static one.
-const std::string kBase =
-    "name: t\n"
-    "world: {size: [4, 4]}\n"
-    "robot: {start: [1, 1, 0], goal: [3, 3]}\n"
+const std::string kBase = kMinimal +
     "obstacles:\n"
     "  - {name: ob1, start: [3, 1, 0]}\n"
     "  - {name: ob-2, start: [1, 3, 0]}\n"

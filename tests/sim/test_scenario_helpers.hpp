@@ -10,6 +10,12 @@
 
 namespace ramp::sim::test {
 
+/// Lines 1-3 of most test texts: a minimal valid scenario in a 4 x 4 world.
+inline const std::string kMinimal =
+    "name: t\n"
+    "world: {size: [4, 4]}\n"
+    "robot: {start: [1, 1, 0], goal: [3, 3]}\n";
+
 inline LoadResult load(const std::string& text, const std::vector<std::string>& overrides = {}) {
   return load_scenario_text(text, "t.yaml", overrides);
 }

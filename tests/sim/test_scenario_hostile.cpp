@@ -16,10 +16,7 @@ using namespace ramp::sim::test;
 
 namespace {
 
-const std::string kBase =
-    "name: t\n"
-    "world: {size: [4, 4]}\n"
-    "robot: {start: [1, 1, 0], goal: [3, 3]}\n";
+const std::string kBase = kMinimal;
 
 std::string repeat(const std::string& s, std::size_t n) {
   std::string out;

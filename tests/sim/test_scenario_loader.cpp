@@ -13,11 +13,8 @@ using namespace ramp::sim::test;
 
 namespace {
 
-// Lines 1-3 of most texts below: a minimal valid scenario in a 4 x 4 world.
-const std::string kBase =
-    "name: t\n"
-    "world: {size: [4, 4]}\n"
-    "robot: {start: [1, 1, 0], goal: [3, 3]}\n";
+// Lines 1-3 of most texts below: the minimal valid scenario.
+const std::string kBase = kMinimal;
 
 }  // namespace
 

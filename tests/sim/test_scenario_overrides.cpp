@@ -9,10 +9,7 @@ using namespace ramp::sim::test;
 
 namespace {
 
-const std::string kBase =
-    "name: t\n"
-    "world: {size: [4, 4]}\n"
-    "robot: {start: [1, 1, 0], goal: [3, 3]}\n"
+const std::string kBase = kMinimal +
     "obstacles:\n"
     "  - name: o\n"
     "    start: [3, 1, 0]\n"
