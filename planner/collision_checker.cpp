@@ -13,11 +13,20 @@ CollisionResult check_collisions(const Trajectory& traj, double t_a, double t_b,
                        std::isfinite(q.hi.y());
   if ((obstacles.empty() && !bounded) || !(t_b >= t_a)) return r;
   const double goal_r2 = q.goal_radius * q.goal_radius;
+  bool first = true;
+  double allowed_out = 0.0;
   for (const TrajectoryState& s : traj.samples_between(t_a, t_b_standing)) {
     if (q.goal_radius >= 0.0 && (s.position() - q.goal).squaredNorm() <= goal_r2) return r;
-    if (s.x < q.lo.x() || s.y < q.lo.y() || s.x > q.hi.x() || s.y > q.hi.y()) {
-      r.time = s.t;
-      return r;
+    if (bounded) {
+      // How far the centre is outside [lo, hi]; a robot that is already out (close to a wall
+      // at the start) may move along or back in, not further out.
+      const double out = std::max({q.lo.x() - s.x, q.lo.y() - s.y, s.x - q.hi.x(), s.y - q.hi.y()});
+      if (first) allowed_out = std::max(0.0, out);
+      if (out > allowed_out + 1e-9) {
+        r.time = s.t;
+        return r;
+      }
+      first = false;
     }
     const Pose robot{s.x, s.y, s.theta};
     for (const PredictedObstacle& o : obstacles) {

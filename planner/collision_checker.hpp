@@ -24,7 +24,8 @@ struct CollisionQuery {
   bool exact{false};          ///< exact polygons instead of circumcircles
   Vec2 goal{0.0, 0.0};        ///< the run ends once the robot's centre is within goal_radius of it [m]
   double goal_radius{-1.0};   ///< [m]; negative: no goal, check the whole span
-  /// Where the robot's centre may be: a sample outside [lo, hi] collides with the world's edge.
+  /// Where the robot's centre may be: a sample outside [lo, hi] collides with the world's edge
+  /// (a trajectory that starts outside may not go further out).
   Vec2 lo{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   Vec2 hi{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
 };

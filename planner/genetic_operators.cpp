@@ -18,30 +18,26 @@ const char* to_string(Operator op) {
 
 namespace {
 
-bool inside(const Vec2& p, const Vec2& region) {
-  return p.x() >= 0.0 && p.y() >= 0.0 && p.x() <= region.x() && p.y() <= region.y();
-}
-
-Vec2 random_point(const Vec2& region, Rng& rng) {
-  return Vec2(rng.uniform(0.0, region.x()), rng.uniform(0.0, region.y()));
+Vec2 random_point(const KnotBox& region, Rng& rng) {
+  return Vec2(rng.uniform(region.lo.x(), region.hi.x()), rng.uniform(region.lo.y(), region.hi.y()));
 }
 
 /// Interior knot i (1..n-2) is valid against its neighbours.
-bool fits(const Knots& k, std::size_t i, const Vec2& region, double spacing) {
-  if (!inside(k[i], region)) return false;
+bool fits(const Knots& k, std::size_t i, const KnotBox& region, double spacing) {
+  if (!region.contains(k[i])) return false;
   return (k[i] - k[i - 1]).norm() >= spacing && (k[i + 1] - k[i]).norm() >= spacing;
 }
 
 }  // namespace
 
-bool knots_valid(const Knots& k, const Vec2& region, double min_spacing) {
+bool knots_valid(const Knots& k, const KnotBox& region, double min_spacing) {
   if (k.size() < 2) return false;
   for (std::size_t i = 1; i + 1 < k.size(); ++i)
     if (!fits(k, i, region, min_spacing)) return false;
   return true;
 }
 
-Knots random_path(const Vec2& start, const Vec2& goal, const Vec2& region, const ModifyParams& p, Rng& rng) {
+Knots random_path(const Vec2& start, const Vec2& goal, const KnotBox& region, const ModifyParams& p, Rng& rng) {
   Knots k{start, goal};
   const int lo = std::max(0, p.initial_knots_min), hi = std::max(lo, p.initial_knots_max);
   const int want = lo + static_cast<int>(rng.below(static_cast<std::uint32_t>(hi - lo + 1)));
@@ -57,7 +53,7 @@ Knots random_path(const Vec2& start, const Vec2& goal, const Vec2& region, const
   return k;
 }
 
-bool insert_knot(Knots& k, const Vec2& region, const ModifyParams& p, Rng& rng) {
+bool insert_knot(Knots& k, const KnotBox& region, const ModifyParams& p, Rng& rng) {
   if (static_cast<int>(k.size()) - 2 >= p.max_interior_knots) return false;
   for (int d = 0; d < p.max_draws; ++d) {
     // A point near a random place of a random segment, off to one side by insert_sigma.
@@ -66,14 +62,14 @@ bool insert_knot(Knots& k, const Vec2& region, const ModifyParams& p, Rng& rng) 
     Vec2 q = a + rng.uniform() * (b - a);
     if (p.insert_sigma > 0.0) q += p.insert_sigma * Vec2(rng.normal(), rng.normal());
     else q = random_point(region, rng);
-    k.insert(k.begin() + at, q.cwiseMax(Vec2(0.0, 0.0)).cwiseMin(region));
+    k.insert(k.begin() + at, region.clamp(q));
     if (fits(k, at, region, p.min_knot_spacing)) return true;
     k.erase(k.begin() + at);
   }
   return false;
 }
 
-bool remove_knot(Knots& k, const Vec2&, const ModifyParams& p, Rng& rng) {
+bool remove_knot(Knots& k, const KnotBox&, const ModifyParams& p, Rng& rng) {
   if (k.size() < 3) return false;
   for (int d = 0; d < p.max_draws; ++d) {
     const std::size_t at = 1 + rng.below(static_cast<std::uint32_t>(k.size() - 2));
@@ -88,13 +84,13 @@ bool remove_knot(Knots& k, const Vec2&, const ModifyParams& p, Rng& rng) {
   return false;
 }
 
-bool change_knot(Knots& k, const Vec2& region, const ModifyParams& p, Rng& rng) {
+bool change_knot(Knots& k, const KnotBox& region, const ModifyParams& p, Rng& rng) {
   if (k.size() < 3) return false;
   const std::size_t at = 1 + rng.below(static_cast<std::uint32_t>(k.size() - 2));
   const Vec2 old = k[at];
   for (int d = 0; d < p.max_draws; ++d) {
     Vec2 c = old + p.change_sigma * Vec2(rng.normal(), rng.normal());
-    c = c.cwiseMax(Vec2(0.0, 0.0)).cwiseMin(region);
+    c = region.clamp(c);
     k[at] = c;
     if (fits(k, at, region, p.min_knot_spacing)) return true;
   }
@@ -102,7 +98,7 @@ bool change_knot(Knots& k, const Vec2& region, const ModifyParams& p, Rng& rng) 
   return false;
 }
 
-bool swap_knots(Knots& k, const Vec2& region, const ModifyParams& p, Rng& rng) {
+bool swap_knots(Knots& k, const KnotBox& region, const ModifyParams& p, Rng& rng) {
   const std::size_t n = k.size() - 2;  // interior knots
   if (k.size() < 4) return false;
   for (int d = 0; d < p.max_draws; ++d) {
@@ -116,7 +112,7 @@ bool swap_knots(Knots& k, const Vec2& region, const ModifyParams& p, Rng& rng) {
   return false;
 }
 
-bool crossover(const Knots& a, const Knots& b, Knots& child, const Vec2& region, const ModifyParams& p, Rng& rng) {
+bool crossover(const Knots& a, const Knots& b, Knots& child, const KnotBox& region, const ModifyParams& p, Rng& rng) {
   if (a.size() < 2 || b.size() < 2) return false;
   for (int d = 0; d < p.max_draws; ++d) {
     // Keep a[0..i] and append b[j..]: i in [0, |a|-2], j in [1, |b|-1].
@@ -131,7 +127,7 @@ bool crossover(const Knots& a, const Knots& b, Knots& child, const Vec2& region,
   return false;
 }
 
-bool apply(Operator op, Knots& k, const Vec2& region, const ModifyParams& p, Rng& rng) {
+bool apply(Operator op, Knots& k, const KnotBox& region, const ModifyParams& p, Rng& rng) {
   switch (op) {
     case Operator::insert: return insert_knot(k, region, p, rng);
     case Operator::remove: return remove_knot(k, region, p, rng);

@@ -28,28 +28,39 @@ const char* to_string(Operator op);
 
 using Knots = std::vector<Vec2>;
 
-/// Is every interior knot inside [0,w]x[0,h] and every consecutive pair >= min_spacing apart
+/// Where interior knots may be: the box [lo, hi] (a Vec2 (w, h) is the region [0,w]x[0,h]).
+struct KnotBox {
+  Vec2 lo{0.0, 0.0}, hi{0.0, 0.0};
+  KnotBox(const Vec2& size) : hi(size) {}  // NOLINT: implicit, a region [0,w]x[0,h]
+  KnotBox(const Vec2& lo_, const Vec2& hi_) : lo(lo_), hi(hi_) {}
+  bool contains(const Vec2& p) const {
+    return p.x() >= lo.x() && p.y() >= lo.y() && p.x() <= hi.x() && p.y() <= hi.y();
+  }
+  Vec2 clamp(const Vec2& p) const { return p.cwiseMax(lo).cwiseMin(hi); }
+};
+
+/// Is every interior knot inside the box and every consecutive pair >= min_spacing apart
 /// (a pair that includes the start or the goal only needs to be distinct from it by that much
 /// if it is an interior knot)?
-bool knots_valid(const Knots& k, const Vec2& region, double min_spacing);
+bool knots_valid(const Knots& k, const KnotBox& region, double min_spacing);
 
 /// A random path from start to goal with initial_knots_min..max interior knots.
-Knots random_path(const Vec2& start, const Vec2& goal, const Vec2& region, const ModifyParams& p, Rng& rng);
+Knots random_path(const Vec2& start, const Vec2& goal, const KnotBox& region, const ModifyParams& p, Rng& rng);
 
 /// Insert one knot into a random segment: near a random point of it (insert_sigma), or
 /// anywhere in the region when insert_sigma is 0.
-bool insert_knot(Knots& k, const Vec2& region, const ModifyParams& p, Rng& rng);
+bool insert_knot(Knots& k, const KnotBox& region, const ModifyParams& p, Rng& rng);
 /// Remove one random interior knot.
-bool remove_knot(Knots& k, const Vec2& region, const ModifyParams& p, Rng& rng);
+bool remove_knot(Knots& k, const KnotBox& region, const ModifyParams& p, Rng& rng);
 /// Move one random interior knot by a normal step of change_sigma.
-bool change_knot(Knots& k, const Vec2& region, const ModifyParams& p, Rng& rng);
+bool change_knot(Knots& k, const KnotBox& region, const ModifyParams& p, Rng& rng);
 /// Swap two random interior knots.
-bool swap_knots(Knots& k, const Vec2& region, const ModifyParams& p, Rng& rng);
+bool swap_knots(Knots& k, const KnotBox& region, const ModifyParams& p, Rng& rng);
 /// Single-point crossover: the first part of a (up to a random cut) and the rest of b.
 /// Both must share start and goal. The child goes to `child`.
-bool crossover(const Knots& a, const Knots& b, Knots& child, const Vec2& region, const ModifyParams& p, Rng& rng);
+bool crossover(const Knots& a, const Knots& b, Knots& child, const KnotBox& region, const ModifyParams& p, Rng& rng);
 
 /// Apply a unary operator (not crossover).
-bool apply(Operator op, Knots& k, const Vec2& region, const ModifyParams& p, Rng& rng);
+bool apply(Operator op, Knots& k, const KnotBox& region, const ModifyParams& p, Rng& rng);
 
 }  // namespace ramp::planner

@@ -72,16 +72,20 @@ class Planner::Impl {
     query.goal = t.goal;
     query.goal_radius = t.goal_tolerance;
     query.exact = p.collision.exact_footprints;
-    // The centre stays a footprint's radius inside the free space around the region (never
-    // less than the region itself: a robot may start or aim near a wall).
-    const double m = std::max(0.0, t.region_margin - r.footprint.radius);
+    // The centre stays a footprint's radius, the safety margin and the edge clearance inside
+    // the free space around the region: inside walls, that far from them.
+    const double m = t.region_margin - r.footprint.radius - p.collision.safety_margin - p.collision.edge_clearance;
     query.lo = Vec2(-m, -m);
     query.hi = t.region + Vec2(m, m);
+    // Knots where the robot's centre may be: in the region, and inside walls that far from them.
+    const Vec2 lo = query.lo.cwiseMax(Vec2(0.0, 0.0)), hi = query.hi.cwiseMin(t.region);
+    knot_box = KnotBox(lo.cwiseMin(0.5 * (lo + hi)), hi.cwiseMax(0.5 * (lo + hi)));
   }
 
   PlannerParams params;
   RobotModel robot;
   Task task;
+  KnotBox knot_box{Vec2(0.0, 0.0)};  ///< where knots (and a backing-off robot's centre) may be
   Rng rng;
   std::vector<std::unique_ptr<CostTerm>> terms;
   CollisionQuery query;
@@ -402,8 +406,8 @@ class Planner::Impl {
       const Operator op = ops[rng.below(static_cast<std::uint32_t>(n_ops))];
       Member child;
       child.knots = pop[a].knots;
-      const bool ok = op == Operator::crossover ? crossover(pop[a].knots, pop[b].knots, child.knots, task.region, mp, rng)
-                                                : apply(op, child.knots, task.region, mp, rng);
+      const bool ok = op == Operator::crossover ? crossover(pop[a].knots, pop[b].knots, child.knots, knot_box, mp, rng)
+                                                : apply(op, child.knots, knot_box, mp, rng);
       if (!ok) continue;
       child.id = next_id++;
       if (paused) {
@@ -457,11 +461,11 @@ class Planner::Impl {
     s.t = t;
     const Vec2 back(-std::cos(s.theta), -std::sin(s.theta));
     double d = params.imminent.evade_distance;
-    // Largest distance along `back` that keeps the centre in [0, w] x [0, h].
+    // Largest distance along `back` that keeps the centre in the knots' box.
     for (int i = 0; i < 2; ++i) {
-      const double p = s.position()[i], lim = task.region[i];
-      if (back[i] > 1e-9) d = std::min(d, (lim - p) / back[i]);
-      else if (back[i] < -1e-9) d = std::min(d, -p / back[i]);
+      const double p = s.position()[i];
+      if (back[i] > 1e-9) d = std::min(d, (knot_box.hi[i] - p) / back[i]);
+      else if (back[i] < -1e-9) d = std::min(d, (knot_box.lo[i] - p) / back[i]);
     }
     if (d < 0.05) return false;
     ProfileInput in;
@@ -513,7 +517,7 @@ Status Planner::start(double t, const BodyState& odometry) {
   for (int i = 0; i < m.params.population; ++i) {
     Member mem;
     mem.id = m.next_id++;
-    mem.knots = random_path(position(odometry), m.task.goal, m.task.region, m.params.modify, m.rng);
+    mem.knots = random_path(position(odometry), m.task.goal, m.knot_box, m.params.modify, m.rng);
     m.pop.push_back(std::move(mem));
   }
   return m.board(t) ? Status::ok : Status::no_trajectory;

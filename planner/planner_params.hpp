@@ -53,6 +53,7 @@ struct CollisionParams {
   double margin_growth{0.1};   ///< margin added per second of prediction (obstacles' uncertainty) [m/s]
   bool exact_footprints{false};  ///< true: exact polygons; false: circles of the circumradius
   double min_horizon{3.0};     ///< check at least this far ahead, beyond the non-holonomic portion [s]
+  double edge_clearance{0.05};  ///< room for tracking error kept from walls and the world's edge [m]
 };
 
 /// Imminent collision (Algorithm 1, Move): pause, and plan from where the robot stands.
@@ -126,6 +127,8 @@ void for_each_param(P& p, F&& f) {
   f(ParamInfo{"check_horizon", "s", "collision check at least this far ahead (beyond the non-holonomic part)", 0,
               600},
     p.collision.min_horizon);
+  f(ParamInfo{"edge_clearance", "m", "distance kept from walls and the world's edge, beyond the safety margin", 0, 10},
+    p.collision.edge_clearance);
   f(ParamInfo{"t_thresh", "s", "pause when the executing trajectory collides within this", 0, 60},
     p.imminent.t_thresh);
   f(ParamInfo{"resume_margin", "s", "resume only on a trajectory clear for t_thresh plus this", 0, 60},

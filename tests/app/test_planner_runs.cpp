@@ -65,6 +65,23 @@ TEST_CASE("hybrid reaches the goal of the paper's scenarios without collision an
   CHECK(times["stop-on-path/hybrid"].size() == 6);
 }
 
+TEST_CASE("inside walls the robot keeps off them: no run hits a wall", "[planner][e2e]") {
+  TempDir d;
+  const Result r = run_ramp("batch scenarios/corridor.yaml scenarios/warehouse-aisle.yaml --seeds 1-10 "
+                            "--modes hybrid,holonomic --no-plots --quiet --out " + (d / "b"));
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const auto rows = read_jsonl(d / "b/runs.jsonl");
+  REQUIRE(rows.size() == 2 * 10 * 2);
+  int aisle_goals = 0;
+  for (const auto& row : rows) {
+    INFO(row["scenario"] << " " << row["mode"] << " seed " << row["seed"] << ": " << row["outcome"]);
+    CHECK(row["first_collision_with"] != "wall");
+    if (row["scenario"] == "warehouse-aisle" && row["mode"] == "hybrid" && row["outcome"] == "goal") ++aisle_goals;
+  }
+  CHECK(aisle_goals >= 7);  // 8 of 10 at the time of writing; before walls bounded the planner, 0
+}
+
 TEST_CASE("runs are deterministic per seed in both modes", "[planner][e2e]") {
   for (const char* mode : {"hybrid", "holonomic"}) {
     TempDir d;

@@ -8,7 +8,9 @@ using namespace ramp;
 using namespace ramp::planner;
 
 TEST_CASE("every operator keeps start, goal, region and knot spacing", "[modify]") {
-  const Vec2 region(3.5, 3.5), start(0, 0), goal(3.5, 3.5);
+  // the paper's square, and a box of the kind a walled aisle gives (knots kept off the walls)
+  const KnotBox region = GENERATE(KnotBox(Vec2(3.5, 3.5)), KnotBox(Vec2(0.27, 0.27), Vec2(5.73, 1.1)));
+  const Vec2 start(0, 0), goal(3.5, 3.5);
   ModifyParams p;
   Rng rng(42);
   int changed[kOperatorCount] = {0, 0, 0, 0, 0};
@@ -31,6 +33,12 @@ TEST_CASE("every operator keeps start, goal, region and knot spacing", "[modify]
     CHECK(child.front() == start);
     CHECK(child.back() == goal);
     CHECK(knots_valid(child, region, p.min_knot_spacing));
+    for (std::size_t i = 1; i + 1 < child.size(); ++i) {
+      CHECK(child[i].x() >= region.lo.x());
+      CHECK(child[i].y() >= region.lo.y());
+      CHECK(child[i].x() <= region.hi.x());
+      CHECK(child[i].y() <= region.hi.y());
+    }
     CHECK(static_cast<int>(child.size()) - 2 <= p.max_interior_knots);
     if (op == Operator::insert) CHECK(child.size() == a.size() + 1);
     if (op == Operator::remove) CHECK(child.size() + 1 == a.size());
