@@ -1,6 +1,6 @@
 // The RAMP-H planner end to end through the binary: the paper's scenarios reached without
 // collision in hybrid mode, the holonomic baseline slower, an obstacle that stops on the way
-// passed, and every run deterministic per seed in both modes.
+// passed, walls kept off, and every run deterministic per seed in both modes.
 
 #include <catch2/catch.hpp>
 
@@ -21,58 +21,75 @@ std::vector<nlohmann::json> read_jsonl(const std::string& path) {
     if (!line.empty()) rows.push_back(nlohmann::json::parse(line));
   return rows;
 }
-}  // namespace
 
-TEST_CASE("hybrid reaches the goal of the paper's scenarios without collision and turns in place less than holonomic", "[planner][e2e]") {
-  TempDir d;
-  const Result r = run_ramp(
-      "batch scenarios/paper-three-dynamic.yaml scenarios/paper-one-dynamic.yaml "
-      "scenarios/paper-two-dynamic-one-static.yaml scenarios/stop-on-path.yaml --seeds 3-8 "
-      "--modes hybrid,holonomic --no-plots --quiet --out " + (d / "b"));
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / v.size();
+}
+
+/// The rows of `ramp batch ARGS --no-plots --quiet`, which must succeed with `n` rows.
+std::vector<nlohmann::json> batch(const TempDir& d, const std::string& args, std::size_t n) {
+  const Result r = run_ramp("batch " + args + " --no-plots --quiet --out " + (d / "b"));
   INFO(r.err);
   REQUIRE(r.code == 0);
-  const auto rows = read_jsonl(d / "b/runs.jsonl");
-  REQUIRE(rows.size() == 4 * 6 * 2);
+  auto rows = read_jsonl(d / "b/runs.jsonl");
+  REQUIRE(rows.size() == n);
+  return rows;
+}
+
+const char* const kPaperScenarios =
+    "scenarios/paper-three-dynamic.yaml scenarios/paper-one-dynamic.yaml scenarios/paper-two-dynamic-one-static.yaml ";
+
+}  // namespace
+
+TEST_CASE("hybrid reaches the goal of the paper's scenarios without collision and passes an obstacle that stops",
+          "[planner][e2e]") {
+  TempDir d;
+  const auto rows = batch(d, std::string(kPaperScenarios) + "scenarios/stop-on-path.yaml --seeds 3-8 --modes hybrid",
+                          4 * 6);
+  for (const auto& row : rows) {
+    INFO(row["scenario"] << " seed " << row["seed"] << ": " << row["outcome"]);
+    CHECK(row["outcome"] == "goal");
+    CHECK(row["collisions"] == 0);
+    CHECK(row["time_to_goal"].get<double>() > 14.5);  // at least the straight drive: 4.75 m at 0.33 m/s
+    // no turning in place on the way, beyond the start and at most one stop
+    CHECK(row["rotations_in_place"].get<int>() <= 3);
+    CHECK(row["max_speed"].get<double>() <= 0.33 + 1e-3);
+  }
+}
+
+TEST_CASE("holonomic takes longer on average, turns in place more and drives less smoothly", "[planner][e2e]") {
+  // Over seeds 1-20 of each paper scenario, runs that reached the goal. The gap in time is
+  // small in paper-three-dynamic (0.8 s at the time of writing, within the spread of the runs;
+  // the paper's is 12.6 s) and 4.6 s in paper-two-dynamic-one-static.
+  TempDir d;
+  const auto rows = batch(d, std::string(kPaperScenarios) + "--seeds 1-20 --modes hybrid,holonomic", 3 * 20 * 2);
   std::map<std::string, std::vector<double>> times, rotations, accel;  // "scenario/mode" -> per run
   for (const auto& row : rows) {
+    if (row["outcome"] != "goal") continue;
     const std::string key = row["scenario"].get<std::string>() + "/" + row["mode"].get<std::string>();
-    INFO(key << " seed " << row["seed"] << ": " << row["outcome"]);
-    if (row["mode"] == "hybrid") {
-      CHECK(row["outcome"] == "goal");
-      CHECK(row["collisions"] == 0);
-      // no turning in place on the way, beyond the start and at most one stop
-      CHECK(row["rotations_in_place"].get<int>() <= 3);
-      CHECK(row["max_speed"].get<double>() <= 0.33 + 1e-3);
-    }
+    times[key].push_back(row["time_to_goal"].get<double>());
     rotations[key].push_back(row["rotations_in_place"].get<double>());
     accel[key].push_back(row["mean_abs_accel"].get<double>());
-    if (row["outcome"] == "goal") times[key].push_back(row["time_to_goal"].get<double>());
   }
-  const auto mean = [](const std::vector<double>& v) {
-    double s = 0;
-    for (double x : v) s += x;
-    return v.empty() ? 0.0 : s / v.size();
-  };
   for (const char* sc : {"paper-three-dynamic", "paper-one-dynamic", "paper-two-dynamic-one-static"}) {
     const std::string h = std::string(sc) + "/hybrid", o = std::string(sc) + "/holonomic";
-    INFO(sc);
-    CHECK(mean(times[h]) > 14.5);  // at least the straight drive: 4.75 m at 0.33 m/s
-    // the baseline stops and turns at every knot and switch; the hybrid planner drives through
+    INFO(sc << ": hybrid " << mean(times[h]) << " s over " << times[h].size() << ", holonomic " << mean(times[o])
+            << " s over " << times[o].size());
+    REQUIRE(times[h].size() >= 10);
+    REQUIRE(times[o].size() >= 10);
+    CHECK(mean(times[o]) > mean(times[h]));
+    // the baseline stops and turns at knots and switches; the hybrid planner drives through
     CHECK(mean(rotations[o]) > mean(rotations[h]) + 1.0);
     CHECK(mean(accel[o]) > mean(accel[h]));
   }
-  // the obstacle that parks on the diagonal is passed (the robot does not wait for it forever)
-  CHECK(times["stop-on-path/hybrid"].size() == 6);
 }
 
 TEST_CASE("inside walls the robot keeps off them: no run hits a wall", "[planner][e2e]") {
   TempDir d;
-  const Result r = run_ramp("batch scenarios/corridor.yaml scenarios/warehouse-aisle.yaml --seeds 1-10 "
-                            "--modes hybrid,holonomic --no-plots --quiet --out " + (d / "b"));
-  INFO(r.err);
-  REQUIRE(r.code == 0);
-  const auto rows = read_jsonl(d / "b/runs.jsonl");
-  REQUIRE(rows.size() == 2 * 10 * 2);
+  const auto rows =
+      batch(d, "scenarios/corridor.yaml scenarios/warehouse-aisle.yaml --seeds 1-10 --modes hybrid,holonomic", 2 * 10 * 2);
   int aisle_goals = 0;
   for (const auto& row : rows) {
     INFO(row["scenario"] << " " << row["mode"] << " seed " << row["seed"] << ": " << row["outcome"]);
