@@ -27,17 +27,19 @@ CATCH_REGISTER_LISTENER(RosCoreCleanup)
 namespace {
 
 /// A one-obstacle scenario with topics under /TAG/: the obstacle drives along the far side,
-/// so it is sensed and predicted over ROS without forcing a close manoeuvre.
+/// 1.5 m from the robot's straight line (beyond what the planner's growing margin reaches
+/// within its 5 s prediction horizon), so it is sensed and predicted over ROS without forcing
+/// a manoeuvre: what is tested is the bridge, not the planner.
 std::string scenario(const std::string& tag) {
   return "name: bridge-test-" + tag + "\n" +
          "description: one moving obstacle, topics of this test\n"
          "seed: 1\n"
          "duration: 45\n"
-         "world: {size: [2.6, 1.6]}\n"
+         "world: {size: [2.6, 2.2]}\n"
          "robot: {start: [0.3, 0.5, 0.0], goal: [2.3, 0.5]}\n"
          "obstacles:\n"
          "  - name: passer\n"
-         "    start: [2.3, 1.3, 3.141593]\n"
+         "    start: [2.3, 2.0, 3.141593]\n"
          "    script:\n"
          "      - straight: {speed: 0.25, time: 8}\n"
          "bridge:\n"
