@@ -319,7 +319,7 @@ TEST_CASE("the tables' statistics match an independent computation from runs.csv
 TEST_CASE("a run that fails, crashes or hangs is recorded and the batch goes on", "[batch]") {
   TempDir d;
   const std::string batch = "batch scenarios/paper-three-dynamic.yaml --modes hybrid --seeds 1-5 --set duration=5 "
-                            "--no-plots --jobs 2 --run-timeout 1.5";
+                            "--no-plots --jobs 2 --run-timeout 10";  // far beyond the ~10 ms a 5 s run takes
   REQUIRE(run_ramp(batch + " --quiet --out " + (d / "clean")).code == 0);
   const Csv clean = read_csv(d / "clean/runs.csv");
 
@@ -336,7 +336,7 @@ TEST_CASE("a run that fails, crashes or hangs is recorded and the batch goes on"
     CHECK(csv.at(2, "outcome") == "crashed");
     CHECK(csv.at(2, "failure").find("signal") != std::string::npos);
     CHECK(csv.at(3, "outcome") == "hung");
-    CHECK(csv.at(3, "failure").find("1.5 s") != std::string::npos);
+    CHECK(csv.at(3, "failure").find("10 s") != std::string::npos);
     for (std::size_t i : {1u, 2u, 3u}) {
       CHECK(csv.at(i, "trace_hash").empty());
       CHECK(csv.at(i, "seed") == std::to_string(i + 1));
