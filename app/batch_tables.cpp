@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <sstream>
 
 namespace ramp::app {
@@ -114,42 +115,40 @@ void table_two(std::ostringstream& md, const std::vector<const GroupStats*>& gs,
   md << "\n\n";
   std::vector<std::string> head{""}, mean{"mean time"}, sd{"standard deviation"}, per{"mean number per run"},
       per_sd{"standard deviation"}, per_ci{"95% confidence interval of the mean number"};
-  for (const GroupStats* g : gs) {
-    const SampleStats& k = g->metric("planning_cycles");
-    head.push_back("planning cycle, " + g->mode);
-    const bool any = g->planning_cycle_ms.n > 0;
-    mean.push_back(any ? time_cell(g->planning_cycle_ms.mean, "ms") : kNone);
-    sd.push_back(any ? time_cell(g->planning_cycle_ms.sd, "ms") : kNone);
-    per.push_back(mean_cell(k, 1, ""));
-    per_sd.push_back(sd_cell(k, 1, ""));
-    per_ci.push_back(ci_cell(k, 1, ""));
-  }
-  if (paper) {
-    head.push_back("planning cycle, paper");
-    mean.push_back(num(PaperFigures::planning_ms_mean, 0) + " ms");
-    sd.push_back(num(PaperFigures::planning_ms_sd, 0) + " ms");
-    per.push_back(num(PaperFigures::planning_per_run, 0));
-    per_sd.push_back(num(PaperFigures::planning_per_run_sd, 0));
+  // One column per mode for a kind of cycle: pooled time (formatted by `cell`), number per run.
+  const auto columns = [&](const char* what, const char* count, CycleMoments GroupStats::*times,
+                           const std::function<std::string(double)>& cell) {
+    for (const GroupStats* g : gs) {
+      const SampleStats& k = g->metric(count);
+      const CycleMoments& c = g->*times;
+      head.push_back(std::string(what) + ", " + g->mode);
+      mean.push_back(c.n > 0 ? cell(c.mean) : kNone);
+      sd.push_back(c.n > 0 ? cell(c.sd) : kNone);
+      per.push_back(mean_cell(k, 1, ""));
+      per_sd.push_back(sd_cell(k, 1, ""));
+      per_ci.push_back(ci_cell(k, 1, ""));
+    }
+  };
+  // The paper's column for a kind of cycle.
+  const auto paper_column = [&](const char* what, const std::string& m, const std::string& s, const std::string& n,
+                                const std::string& n_sd) {
+    if (!paper) return;
+    head.push_back(std::string(what) + ", paper");
+    mean.push_back(m);
+    sd.push_back(s);
+    per.push_back(n);
+    per_sd.push_back(n_sd);
     per_ci.push_back(kNone);
-  }
-  for (const GroupStats* g : gs) {
-    const SampleStats& k = g->metric("control_cycles");
-    head.push_back("control cycle, " + g->mode);
-    const bool any = g->control_cycle_s.n > 0;
-    mean.push_back(any ? num(g->control_cycle_s.mean, 2) + " s" : kNone);
-    sd.push_back(any ? num(g->control_cycle_s.sd, 2) + " s" : kNone);
-    per.push_back(mean_cell(k, 1, ""));
-    per_sd.push_back(sd_cell(k, 1, ""));
-    per_ci.push_back(ci_cell(k, 1, ""));
-  }
-  if (paper) {
-    head.push_back("control cycle, paper");
-    mean.push_back(num(PaperFigures::control_s_mean, 1) + " s");
-    sd.push_back(num(PaperFigures::control_s_sd, 2) + " s");
-    per.push_back(num(PaperFigures::control_per_run, 0));
-    per_sd.push_back(num(PaperFigures::control_per_run_sd, 1));
-    per_ci.push_back(kNone);
-  }
+  };
+  columns("planning cycle", "planning_cycles", &GroupStats::planning_cycle_ms,
+          [](double v) { return time_cell(v, "ms"); });
+  paper_column("planning cycle", num(PaperFigures::planning_ms_mean, 0) + " ms",
+               num(PaperFigures::planning_ms_sd, 0) + " ms", num(PaperFigures::planning_per_run, 0),
+               num(PaperFigures::planning_per_run_sd, 0));
+  columns("control cycle", "control_cycles", &GroupStats::control_cycle_s,
+          [](double v) { return num(v, 2) + " s"; });
+  paper_column("control cycle", num(PaperFigures::control_s_mean, 1) + " s", num(PaperFigures::control_s_sd, 2) + " s",
+               num(PaperFigures::control_per_run, 0), num(PaperFigures::control_per_run_sd, 1));
   md << row(head) << rule(head.size()) << row(mean) << row(sd) << row(per) << row(per_sd) << row(per_ci) << "\n";
 }
 

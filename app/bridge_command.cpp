@@ -37,16 +37,6 @@ struct BridgeArgs {
 };
 
 #ifdef RAMP_HAVE_ROS
-Json moments_ms(const sim::Moments& m) {
-  Json j;
-  j["mean"] = m.mean;
-  j["p50"] = m.p50;
-  j["p99"] = m.p99;
-  j["max"] = m.max;
-  j["n"] = m.n;
-  return j;
-}
-
 Json report_json(const sim::Scenario& sc, const bridge::BridgeReport& r) {
   Json j;
   j["scenario"] = sc.name;
@@ -61,9 +51,9 @@ Json report_json(const sim::Scenario& sc, const bridge::BridgeReport& r) {
   j["control_cycles"] = r.control_cycles;
   j["sensing_cycles"] = r.sensing_cycles;
   j["trajectory_switches"] = r.trajectory_switches;
-  j["planning_cycle_ms"] = moments_ms(r.planning_cycle_ms);
-  j["command_latency_ms"] = moments_ms(r.command_latency_ms);
-  j["odometry_age_ms"] = moments_ms(r.odometry_age_ms);
+  j["planning_cycle_ms"] = moments_json(r.planning_cycle_ms, true);
+  j["command_latency_ms"] = moments_json(r.command_latency_ms, true);
+  j["odometry_age_ms"] = moments_json(r.odometry_age_ms, true);
   j["commands"] = r.commands;
   j["stale_stops"] = r.stale_stops;
   j["stale_time"] = r.stale_time;

@@ -2,7 +2,6 @@
 
 namespace ramp::app {
 
-namespace {
 Json moments_json(const sim::Moments& m, bool full) {
   Json j = Json::object();
   j["mean"] = m.mean;
@@ -15,6 +14,8 @@ Json moments_json(const sim::Moments& m, bool full) {
   j["n"] = m.n;
   return j;
 }
+
+namespace {
 
 void flatten_into(const std::string& prefix, const Json& j,
                   std::vector<std::pair<std::string, Json>>& out) {

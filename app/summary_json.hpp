@@ -16,6 +16,9 @@ using Json = nlohmann::ordered_json;
 
 Json summary_to_json(const sim::RunSummary& s);
 
+/// Moments as JSON: mean, sd, and with `full` also p50, p99, max; then n.
+Json moments_json(const sim::Moments& m, bool full);
+
 /// Nested objects flattened with '.', e.g. "planning_cycle_ms.p99", in document order.
 std::vector<std::pair<std::string, Json>> flatten(const Json& j);
 

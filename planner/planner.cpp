@@ -537,7 +537,11 @@ Status Planner::sense(double t, const std::vector<ObstacleObservation>& obstacle
   const double thresh = m.params.imminent.t_thresh;
   const double horizon = thresh + m.params.imminent.resume_margin;
   if (!m.paused) {
-    const double tc = first_collision(m.exec, t, t + thresh, m.obstacles, m.query);
+    // One check of the executing trajectory serves both questions below: a collision within
+    // t_thresh (pause) and one anywhere on its checked portion (re-prepare the cycle).
+    const double checked = m.check_end(m.exec, t);
+    const double first = first_collision(m.exec, t, std::max(t + thresh, checked), m.obstacles, m.query);
+    const double tc = first <= t + thresh ? first : kInf;
     if (std::isfinite(tc)) {
       // Pause, unless standing here would be hit no later than moving on (an obstacle coming
       // at the robot): then keep moving; the re-prepared cycle below looks for a way out.
@@ -546,8 +550,7 @@ Status Planner::sense(double t, const std::vector<ObstacleObservation>& obstacle
         m.t_pause = t;
       }
     }
-    if (!m.paused && !m.reprepared && std::isfinite(m.next_cc) &&
-        std::isfinite(first_collision(m.exec, t, m.check_end(m.exec, t), m.obstacles, m.query))) {
+    if (!m.paused && !m.reprepared && std::isfinite(m.next_cc) && first <= checked) {
       // A collision ahead on what the robot executes: switching at the next control cycle may
       // be too late, so convert the population as switches from a state just ahead (a short
       // control cycle, Sec. III-B), once per cycle.
