@@ -103,7 +103,6 @@ class Planner::Impl {
   Trajectory exec;                      ///< what the robot follows
   std::uint64_t exec_id{0};             ///< member it came from
   bool has_exec{false};
-  double window_from{0.0};              ///< current control cycle's start [s]
   double window_to{0.0};                ///< where the population's paths start: s_cc's time [s]
   double next_cc{kInf};                 ///< next control cycle [s]
   double last_cc{-1.0};
@@ -339,7 +338,6 @@ class Planner::Impl {
   /// New control cycle at t: the population's paths start at s_cc, `period` ahead (less in
   /// an emergency), converted as switches.
   void prepare_cycle(double t, double period) {
-    window_from = t;
     if (exec.end_time() - t < params.control.min_period) {
       next_cc = kInf;  // final approach: the executing trajectory ends at the goal
       window_to = exec.end_time();
