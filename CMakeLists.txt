@@ -47,10 +47,16 @@ add_library(ramp_planner STATIC ${RAMP_PLANNER_SRC})
 target_include_directories(ramp_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ramp_planner PUBLIC Eigen3::Eigen)
 
-# ---- sim: Box2D world, scenarios, executive, metrics ----
+# ==== scenario (begin): the scenario format as its own library: yaml-cpp and the planner, no Box2D ====
+file(GLOB_RECURSE RAMP_SCENARIO_SRC CONFIGURE_DEPENDS sim/scenario/*.cpp)
+add_library(ramp_scenario STATIC ${RAMP_SCENARIO_SRC})
+target_link_libraries(ramp_scenario PUBLIC ramp_planner yaml-cpp)
+# ==== scenario (end) ====
+
+# ---- sim: Box2D world, executive, metrics ----
 file(GLOB RAMP_SIM_SRC CONFIGURE_DEPENDS sim/*.cpp)
 add_library(ramp_sim STATIC ${RAMP_SIM_SRC})
-target_link_libraries(ramp_sim PUBLIC ramp_planner box2d::box2d yaml-cpp Threads::Threads)
+target_link_libraries(ramp_sim PUBLIC ramp_scenario box2d::box2d Threads::Threads)
 target_compile_definitions(ramp_sim PUBLIC RAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # ---- render: OpenCV drawing, MP4 and PNG ----
@@ -121,3 +127,14 @@ if(RAMP_BUILD_TESTS)
     endif()
   endforeach()
 endif()
+
+# ==== scenario tests and fuzzers (begin) ====
+# tests/scenario/ builds against the format library alone: it needs no Box2D, OpenCV or ROS.
+if(RAMP_BUILD_TESTS)
+  file(GLOB RAMP_SCENARIO_TEST_SRC CONFIGURE_DEPENDS tests/scenario/*.cpp)
+  add_executable(ramp_scenario_tests tests/main.cpp ${RAMP_SCENARIO_TEST_SRC})
+  target_link_libraries(ramp_scenario_tests PRIVATE ramp_scenario Catch2::Catch2)
+  target_compile_definitions(ramp_scenario_tests PRIVATE RAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(ramp_scenario_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
+# ==== scenario tests and fuzzers (end) ====

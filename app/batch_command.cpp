@@ -25,7 +25,7 @@
 #include "app/batch_spec.hpp"
 #include "app/commands.hpp"
 #include "app/output.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 namespace fs = std::filesystem;
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "app/summary_json.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::app {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "app/summary_json.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::app {
 

@@ -12,7 +12,7 @@
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "app/summary_json.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 #ifdef RAMP_HAVE_ROS
 #include "bridge/halting_base.hpp"

@@ -14,7 +14,7 @@
 #include "render/output_file.hpp"
 #include "render/video.hpp"
 #include "sim/executive.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 namespace fs = std::filesystem;
 

@@ -11,7 +11,7 @@
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "app/summary_json.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 #ifdef RAMP_HAVE_ROS
 #include "bridge/ros_sim.hpp"

@@ -6,7 +6,7 @@
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 namespace ramp::app {
 

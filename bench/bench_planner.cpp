@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "sim/executive.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 using namespace ramp;
 using namespace ramp::sim;

@@ -4,7 +4,7 @@
 // frame; the scenario's start pose of that body places the frame in the world.
 
 #include "planner/types.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::bridge {
 

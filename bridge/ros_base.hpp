@@ -9,7 +9,7 @@
 
 #include "bridge/base.hpp"
 #include "bridge/stop_flag.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::bridge {
 

@@ -13,7 +13,7 @@
 #include "bridge/base.hpp"
 #include "bridge/stop_flag.hpp"
 #include "sim/run_summary.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::bridge {
 

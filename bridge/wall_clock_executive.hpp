@@ -18,7 +18,7 @@
 
 #include "bridge/base.hpp"
 #include "bridge/stop_flag.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 #include "sim/statistics.hpp"
 
 namespace ramp::bridge {

@@ -9,7 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "sim/executive.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::render {
 

@@ -14,7 +14,7 @@
 #include "render/style.hpp"
 #include "render/timeline.hpp"
 #include "sim/executive.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::render {
 

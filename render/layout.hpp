@@ -5,7 +5,7 @@
 #include <opencv2/core.hpp>
 
 #include "render/view.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::render {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "sim/executive.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::render {
 

@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include "planner/types.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::render {
 

@@ -5,7 +5,7 @@
 
 #include "planner/rng.hpp"
 #include "planner/types.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::sim {
 

@@ -10,7 +10,7 @@
 
 #include "sim/recorder.hpp"
 #include "sim/run_summary.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::sim {
 

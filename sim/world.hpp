@@ -12,7 +12,7 @@
 
 #include "planner/types.hpp"
 #include "sim/diff_drive.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 class b2World;
 class b2Body;

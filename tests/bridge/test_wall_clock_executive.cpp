@@ -11,7 +11,7 @@
 #include "bridge/sim_base.hpp"
 #include "bridge/wall_clock_executive.hpp"
 #include "fake_base.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 using namespace ramp;
 using namespace ramp::bridge;

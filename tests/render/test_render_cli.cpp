@@ -23,7 +23,7 @@
 #include "render/layout.hpp"
 #include "render/style.hpp"
 #include "render/timeline.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 namespace fs = std::filesystem;
 using namespace ramp;

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "sim/executive.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 using namespace ramp::sim;
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "planner/types.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::sim {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/yaml_tree.hpp"
+#include "sim/scenario/yaml_tree.hpp"
 
 namespace ramp::sim {
 

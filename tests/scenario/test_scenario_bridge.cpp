@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/scenario_schema.hpp"
+#include "sim/scenario/scenario_schema.hpp"
 #include "test_scenario_helpers.hpp"
 
 using namespace ramp;

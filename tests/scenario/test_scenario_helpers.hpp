@@ -6,7 +6,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 namespace ramp::sim::test {
 

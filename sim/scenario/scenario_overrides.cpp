@@ -1,8 +1,8 @@
-#include "sim/scenario_overrides.hpp"
+#include "sim/scenario/scenario_overrides.hpp"
 
 #include <algorithm>
 
-#include "sim/scenario_schema.hpp"
+#include "sim/scenario/scenario_schema.hpp"
 
 namespace ramp::sim {
 namespace {

@@ -1,6 +1,6 @@
 #include <cmath>
 
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/yaml_guard.hpp"
+#include "sim/scenario/yaml_guard.hpp"
 
 #include <cstdio>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "sim/scenario_schema.hpp"
+#include "sim/scenario/scenario_schema.hpp"
 
 #include <algorithm>
 

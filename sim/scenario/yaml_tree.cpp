@@ -1,4 +1,4 @@
-#include "sim/yaml_tree.hpp"
+#include "sim/scenario/yaml_tree.hpp"
 
 #include <exception>
 #include <sstream>

@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "planner/planner_params.hpp"
-#include "sim/footprint_geometry.hpp"
-#include "sim/scenario_schema.hpp"
+#include "sim/scenario/footprint_geometry.hpp"
+#include "sim/scenario/scenario_schema.hpp"
 #include "test_scenario_helpers.hpp"
 
 using namespace ramp;

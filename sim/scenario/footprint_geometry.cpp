@@ -1,4 +1,4 @@
-#include "sim/footprint_geometry.hpp"
+#include "sim/scenario/footprint_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/yaml_guard.hpp"
+#include "sim/scenario/yaml_guard.hpp"
 
 namespace ramp::sim::yaml {
 

@@ -1,4 +1,4 @@
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -11,10 +11,10 @@
 #include <sstream>
 #include <type_traits>
 
-#include "sim/footprint_geometry.hpp"
-#include "sim/scenario_overrides.hpp"
-#include "sim/scenario_schema.hpp"
-#include "sim/yaml_tree.hpp"
+#include "sim/scenario/footprint_geometry.hpp"
+#include "sim/scenario/scenario_overrides.hpp"
+#include "sim/scenario/scenario_schema.hpp"
+#include "sim/scenario/yaml_tree.hpp"
 
 namespace ramp::sim {
 
