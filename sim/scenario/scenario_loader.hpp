@@ -32,8 +32,4 @@ LoadResult load_scenario_file(const std::string& path, const std::vector<std::st
 LoadResult load_scenario_text(const std::string& text, const std::string& file,
                               const std::vector<std::string>& overrides = {});
 
-/// The table of the `planner:` keys (mode and every key of planner::for_each_param, with type,
-/// unit, default, allowed range and meaning) as Markdown: the block of scenarios/README.md.
-std::string planner_params_markdown();
-
 }  // namespace ramp::sim

@@ -2,13 +2,44 @@
 
 #include <algorithm>
 
-#include "sim/scenario/scenario_schema.hpp"
-
 namespace ramp::sim {
 namespace {
 
-using schema::Ctx;
+using format::Block;
+using format::Entry;
+using format::Type;
 using yaml::Node;
+
+/// Where a walk is in the format: what a node there may be.
+struct Place {
+  enum class Kind { map, names, list, values, value };
+  Kind kind{Kind::value};
+  const Block* block{nullptr};  ///< map: its keys; list: its items'
+
+  bool is_map() const { return kind == Kind::map || kind == Kind::names; }
+  bool is_list() const { return kind == Kind::list || kind == Kind::values; }
+  /// The place of an item of a list.
+  Place item() const {
+    if (kind == Kind::list) return {Kind::map, block};
+    return {kind == Kind::values ? Kind::values : Kind::value, nullptr};
+  }
+  /// The place of `key`'s value in a map (a names map: any key, a topic).
+  Place child(const std::string& key) const {
+    if (kind == Kind::names || !block) return {};
+    const Entry* e = block->find(key);
+    if (!e) return {};
+    switch (e->type) {
+      case Type::block:
+      case Type::one_of: return {Kind::map, e->block};
+      case Type::list: return {Kind::list, e->block};
+      case Type::names: return {Kind::names, nullptr};
+      case Type::numbers:
+      case Type::points:
+      case Type::polygon: return {Kind::values, nullptr};
+      default: return {};
+    }
+  }
+};
 
 bool is_index(const std::string& s) {
   return !s.empty() && s.size() <= 9 && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -67,10 +98,10 @@ namespace {
 
 /// Walk the override's path; with `apply` false only check it, with `apply` true create what is
 /// absent and put the value in.
-bool walk(Node& root, const Override& o, bool apply, std::vector<yaml::Problem>& problems) {
+bool walk(Node& root, const Override& o, bool apply, std::vector<yaml::Problem>& problems, const Block& block) {
   Node scratch;  // stands for absent levels while checking
   Node* cur = &root;
-  Ctx ctx = Ctx::root;
+  Place ctx{Place::Kind::map, &block};
   std::string where;  // dotted path of `cur`
   for (std::size_t k = 0; k < o.path.size(); ++k) {
     const std::string& seg = o.path[k];
@@ -82,7 +113,7 @@ bool walk(Node& root, const Override& o, bool apply, std::vector<yaml::Problem>&
     };
     const std::string here = where.empty() ? "the top level" : where;
     Node* next = nullptr;
-    if (cur->kind == Node::Kind::seq || (cur->kind == Node::Kind::null && schema::is_list(ctx))) {
+    if (cur->kind == Node::Kind::seq || (cur->kind == Node::Kind::null && ctx.is_list())) {
       const std::size_t n = cur->items.size();
       if (!is_index(seg)) return fail(here + " is a list: expected an index from 0, got '" + seg + "'");
       const std::size_t i = std::stoul(seg);
@@ -90,15 +121,14 @@ bool walk(Node& root, const Override& o, bool apply, std::vector<yaml::Problem>&
         return fail("index " + seg + " is out of range: " + here + " has " + std::to_string(n) +
                     (n == 1 ? " entry" : " entries"));
       next = &cur->items[i];
-      ctx = schema::item(ctx);
-    } else if (schema::is_map(ctx) && (cur->kind == Node::Kind::map || cur->kind == Node::Kind::null)) {
-      const auto& allowed = schema::keys(ctx);
-      if (!schema::open_map(ctx) && std::find(allowed.begin(), allowed.end(), seg) == allowed.end())
-        return fail(schema::unknown_key(seg, here, allowed));
-      const Ctx cctx = schema::child(ctx, seg);
+      ctx = ctx.item();
+    } else if (ctx.is_map() && (cur->kind == Node::Kind::map || cur->kind == Node::Kind::null)) {
+      if (ctx.kind == Place::Kind::map && !ctx.block->find(seg))
+        return fail(format::unknown_key(seg, here, ctx.block->keys()));
+      const Place cctx = ctx.child(seg);
       next = cur->find(seg);
-      if (!next && !last && !schema::is_map(cctx))
-        return fail(dotted(where, seg) + (schema::is_list(cctx) ? " is not in the file: index " + o.path[k + 1] +
+      if (!next && !last && !cctx.is_map())
+        return fail(dotted(where, seg) + (cctx.is_list() ? " is not in the file: index " + o.path[k + 1] +
                                                                        " is out of range"
                                                                  : " is a value: it has no part '" + o.path[k + 1] + "'"),
                     1);
@@ -129,9 +159,16 @@ bool walk(Node& root, const Override& o, bool apply, std::vector<yaml::Problem>&
 
 }  // namespace
 
-bool apply_override(Node& root, const Override& o, std::vector<yaml::Problem>& problems) {
-  if (!walk(root, o, false, problems)) return false;
-  return walk(root, o, true, problems);
+std::vector<Override> parse_overrides(const std::vector<std::string>& texts, std::vector<yaml::Problem>& problems) {
+  std::vector<Override> out;
+  for (std::size_t i = 0; i < texts.size(); ++i)
+    if (auto o = parse_override(texts[i], static_cast<int>(i + 1), problems)) out.push_back(std::move(*o));
+  return out;
+}
+
+bool apply_override(Node& root, const Override& o, std::vector<yaml::Problem>& problems, const Block& block) {
+  if (!walk(root, o, false, problems, block)) return false;
+  return walk(root, o, true, problems, block);
 }
 
 }  // namespace ramp::sim

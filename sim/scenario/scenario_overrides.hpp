@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/scenario/format_tree.hpp"
 #include "sim/scenario/yaml_tree.hpp"
 
 namespace ramp::sim {
@@ -22,9 +23,14 @@ struct Override {
 /// a VALUE that is not YAML) adds problems with source = index and gives nothing.
 std::optional<Override> parse_override(const std::string& text, int index, std::vector<yaml::Problem>& problems);
 
-/// Put the override's value into `root` (a map) at its path, creating absent maps that the
-/// format allows. A path outside the format (unknown key, index out of range, a part of a
-/// scalar) adds a problem and leaves `root` unchanged.
-bool apply_override(yaml::Node& root, const Override& o, std::vector<yaml::Problem>& problems);
+/// Parse every override, the k-th with source k + 1; the malformed ones add problems and are left out.
+std::vector<Override> parse_overrides(const std::vector<std::string>& texts, std::vector<yaml::Problem>& problems);
+
+/// Put the override's value into `root` (a map of `block`'s keys, the scenario document by
+/// default) at its path, creating absent maps that the format allows. A path outside the
+/// format (unknown key, index out of range, a part of a scalar) adds a problem and leaves
+/// `root` unchanged.
+bool apply_override(yaml::Node& root, const Override& o, std::vector<yaml::Problem>& problems,
+                    const format::Block& block = format::root());
 
 }  // namespace ramp::sim

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/scenario/scenario_schema.hpp"
+#include "sim/scenario/format_tree.hpp"
 #include "test_scenario_helpers.hpp"
 
 using namespace ramp;
@@ -154,7 +154,7 @@ TEST_CASE("scenarios/README.md documents every key of the bridge block", "[scena
   const std::string readme = ss.str();
   REQUIRE(readme.find("## `bridge`") != std::string::npos);
   CHECK(readme.find("| `bridge` |") != std::string::npos);  // in the top-level table
-  for (const auto& key : schema::keys(schema::Ctx::bridge)) {
+  for (const auto& key : format::root().find("bridge")->block->keys()) {
     INFO(key);
     CHECK(readme.find("| `" + key + "` |") != std::string::npos);
   }

@@ -1,0 +1,34 @@
+// Reading a scenario document: the top level's keys in order, each section by its reader,
+// then the bodies' overlap at the start.
+
+#include "sim/scenario/block_reader.hpp"
+#include "sim/scenario/sections/read_context.hpp"
+#include "sim/scenario/sections/top_level.hpp"
+
+namespace ramp::sim::format {
+
+std::optional<Scenario> read_scenario(Checker& c, const yaml::Node& root) {
+  Scenario s;
+  const Block& b = block<Scenario>();
+  const Field top{&root, root.mark, ""};
+  if (root.kind != yaml::Node::Kind::map) {
+    c.error(root.mark, "the top level must be a map of scenario keys (" + join(b.keys()) + "), got " + describe(root));
+    return std::nullopt;
+  }
+  c.map(top, b, b.what);
+  ReadContext ctx{c};
+  BlockReader r(c, top);
+  r.custom("world", [&](const Field& f) { return read_world(ctx, f, s.world); });
+  r.custom("robot", [&](const Field& f) { return read_robot(ctx, f, s.robot); });
+  r.custom("obstacles", [&](const Field& f) { return read_obstacles(ctx, f, s.obstacles); });
+  r.custom("bridge", [&](const Field&) {
+    read_bridge(c, top, s);
+    return true;
+  });
+  Table<Scenario>::keys(s, r);
+  if (ctx.world) check_start_state(c, ctx.robot, ctx.obstacles);
+  if (!c.errors.empty()) return std::nullopt;
+  return s;
+}
+
+}  // namespace ramp::sim::format
