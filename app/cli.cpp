@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   add_batch_command(app, action);
   add_sim_ros_command(app, action);
   add_bridge_command(app, action);
+  add_schema_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -33,11 +33,11 @@ struct Table<Scenario> {
           "seed of every random draw of the run (S-motion legs, motion error, planner); `--seed` overrides"),
       s.seed);
     f(Key("duration", "s", "sim time after which the run ends as `timeout`").positive(), s.duration);
-    f(Key("world", "", "see `world`").required(), s.world);
-    f(Key("robot", "", "see `robot`").required(), s.robot);
-    f(Key("obstacles", "", "see `obstacles[]`").at_most(kMaxObstacles), s.obstacles);
-    f(Key("planner", "", "see `planner`"), s.planner);
-    f(Key("sim", "", "see `sim`"), s.sim);
+    f(Key("world", "", "the planning region and its walls, see `world`").required(), s.world);
+    f(Key("robot", "", "the robot that runs the planner, see `robot`").required(), s.robot);
+    f(Key("obstacles", "", "bodies with scripted motion, see `obstacles[]`").at_most(kMaxObstacles), s.obstacles);
+    f(Key("planner", "", "the planner's settings, see `planner`"), s.planner);
+    f(Key("sim", "", "the simulator's settings, see `sim`"), s.sim);
     f(Key("bridge", "", "ROS topics and rates of `ramp bridge` and `ramp sim-ros`, see `bridge`"), s.bridge);
   }
 };

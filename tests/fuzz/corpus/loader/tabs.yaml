@@ -1,0 +1,3 @@
+name: t
+world:
+	size: [4, 4]

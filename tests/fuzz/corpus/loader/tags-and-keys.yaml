@@ -1,0 +1,5 @@
+name: t
+seed: !!int 3
+? [a, b]
+: 1
+world: {size: [4, 4], size: [5, 5]}
