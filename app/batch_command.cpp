@@ -8,10 +8,8 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -22,10 +20,10 @@
 #include "app/batch_progress.hpp"
 #include "app/batch_results.hpp"
 #include "app/batch_runner.hpp"
+#include "app/batch_scenes.hpp"
 #include "app/batch_spec.hpp"
 #include "app/commands.hpp"
 #include "app/output.hpp"
-#include "sim/scenario/scenario_loader.hpp"
 
 namespace fs = std::filesystem;
 
@@ -73,13 +71,6 @@ int available_cores() {
   CPU_ZERO(&set);
   if (::sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-std::string file_hash(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return fnv1a_hex(s.str());
 }
 
 int check_out(const std::string& out) {
@@ -131,7 +122,7 @@ int run_merge(const BatchArgs& a) {
 }
 
 int run_batch(const BatchArgs& a) {
-  if (a.scenarios.empty()) return usage("give one or more SCENARIO.yaml files, or --merge DIR...");
+  if (a.scenarios.empty()) return usage("give one or more SCENARIO.yaml files or gen:FAMILY specs, or --merge DIR...");
   BatchSpec spec;
   std::string why;
   if (!a.seeds.empty()) {
@@ -159,20 +150,10 @@ int run_batch(const BatchArgs& a) {
   bool loaded_all = true;
   for (const auto& file : a.scenarios) {
     BatchScenario bs;
-    bs.file = resolve_scenario_path(file);
-    for (const auto& mode : spec.modes) {
-      std::vector<std::string> overrides = spec.sets;
-      overrides.push_back("planner.mode=" + mode);
-      auto r = sim::load_scenario_file(bs.file, overrides);
-      for (const auto& e : r.errors) std::fprintf(stderr, "%s\n", e.str().c_str());
-      if (!r.errors.empty()) {
-        loaded_all = false;
-        break;
-      }
-      bs.modes.push_back(std::move(*r.scenario));
+    if (!load_batch_scenario(file, spec, bs)) {
+      loaded_all = false;
+      continue;
     }
-    if (bs.modes.size() != spec.modes.size()) continue;
-    bs.content_hash = file_hash(bs.file);
     for (const auto& other : spec.scenarios)
       if (other.name() == bs.name())
         return usage(file + ": a scenario named '" + bs.name() + "' is already in the batch (" + other.file + ")");
@@ -187,9 +168,12 @@ int run_batch(const BatchArgs& a) {
 
   const std::vector<RunSpec> all = run_list(spec);
   const auto [begin, end] = shard_range(all.size(), shard);
+  // Generated families: the scene of each seed this shard runs.
+  if (!generate_batch_scenes(spec, std::vector<RunSpec>(all.begin() + begin, all.begin() + end)))
+    return usage("a generated scene did not load; nothing ran");
   std::vector<RunJob> jobs;
   for (std::size_t i = begin; i < end; ++i)
-    jobs.push_back({&spec.scenarios[all[i].scenario].modes[all[i].mode], all[i].seed});
+    jobs.push_back({&spec.scenarios[all[i].scenario].scene(all[i].mode, all[i].seed), all[i].seed});
 
   RunnerOptions opt;
   opt.jobs = a.jobs > 0 ? a.jobs : available_cores();
@@ -234,7 +218,10 @@ void add_batch_command(CLI::App& app, Action& action) {
   auto a = std::make_shared<BatchArgs>();
   auto* cmd = app.add_subcommand("batch", "Run many seeds of scenarios in each mode in parallel; write runs.csv, "
                                           "summary.json, tables.md (the paper's Tables I and II) and plots");
-  auto* scenarios = cmd->add_option("SCENARIO", a->scenarios, "scenario files");
+  auto* scenarios = cmd->add_option(
+      "SCENARIO", a->scenarios,
+      "scenario files, or generated scenes gen:FAMILY[:KNOB=VALUE,...] (e.g. gen:crowd:obstacles=12,speed=0.3): each "
+      "seed runs the family's scene of that seed, made in memory (`ramp generate --list`)");
   auto* runs = cmd->add_option("--runs", a->runs, "seeds 1..N (default 10)")->check(CLI::Range(1, 10'000'000));
   auto* seeds = cmd->add_option("--seeds", a->seeds, "A-B: an explicit seed range instead of --runs")->excludes(runs);
   auto* modes = cmd->add_option("--modes", a->modes, "comma list of modes (default hybrid,holonomic)")

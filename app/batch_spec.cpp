@@ -62,18 +62,6 @@ std::pair<std::size_t, std::size_t> shard_range(std::size_t total, const Shard& 
   return {cut(static_cast<std::size_t>(shard.index - 1)), cut(static_cast<std::size_t>(shard.index))};
 }
 
-std::string fnv1a_hex(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  static const char* digits = "0123456789abcdef";
-  std::string s(16, '0');
-  for (int i = 0; i < 16; ++i) s[15 - i] = digits[(h >> (4 * i)) & 0xf];
-  return s;
-}
-
 Json BatchSpec::definition() const {
   Json d;
   d["scenarios"] = Json::array();

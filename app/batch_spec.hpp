@@ -5,12 +5,14 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "app/summary_json.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "sim/scenario/text_hash.hpp"
 
 namespace ramp::app {
 
@@ -36,12 +38,20 @@ bool parse_shard(const std::string& text, Shard& shard, std::string& why);
 /// Runs [begin, end) of `total` that shard I/N takes: [floor((I-1) T / N), floor(I T / N)).
 std::pair<std::size_t, std::size_t> shard_range(std::size_t total, const Shard& shard);
 
-/// One scenario file, loaded once per mode (with the batch's --set overrides and planner.mode).
+/// One scenario file, loaded once per mode (with the batch's --set overrides and planner.mode),
+/// or a generated family (`gen:FAMILY[:KNOB=VALUE,...]`), whose every seed is a scene of its own.
 struct BatchScenario {
-  std::string file;                 ///< path as resolved
-  std::string content_hash;         ///< FNV-1a of the file's bytes, 16 hex digits
-  std::vector<sim::Scenario> modes; ///< one per batch mode, in batch order
+  std::string file;                 ///< path as resolved, or the gen: spec as given
+  std::string content_hash;         ///< FNV-1a of the file's bytes (of a gen: spec's text), 16 hex digits
+  std::vector<sim::Scenario> modes; ///< one per batch mode, in batch order (generated: the first seed's scene)
+  /// Generated: the scene of each seed the batch (or its shard) runs, one per mode.
+  std::map<std::uint64_t, std::vector<sim::Scenario>> seeds;
   const std::string& name() const { return modes.front().name; }
+  /// What the run of `mode` and `seed` runs.
+  const sim::Scenario& scene(std::size_t mode, std::uint64_t seed) const {
+    const auto it = seeds.find(seed);
+    return it == seeds.end() ? modes[mode] : it->second[mode];
+  }
 };
 
 struct BatchSpec {
@@ -56,7 +66,7 @@ struct BatchSpec {
 };
 
 /// 16 hex digits of FNV-1a over `text`.
-std::string fnv1a_hex(const std::string& text);
+using sim::fnv1a_hex;
 
 /// The batch id: fnv1a_hex of the definition's compact dump.
 std::string batch_id(const Json& definition);

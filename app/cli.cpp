@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   add_sim_ros_command(app, action);
   add_bridge_command(app, action);
   add_schema_command(app, action);
+  add_generate_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

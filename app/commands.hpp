@@ -17,6 +17,7 @@ void add_batch_command(CLI::App& app, Action& action);
 void add_sim_ros_command(CLI::App& app, Action& action);
 void add_bridge_command(CLI::App& app, Action& action);
 void add_schema_command(CLI::App& app, Action& action);
+void add_generate_command(CLI::App& app, Action& action);
 
 /// Exit codes of ../CLI.md.
 enum ExitCode : int { kExitOk = 0, kExitInternal = 1, kExitBadInput = 2, kExitNoGoal = 3 };

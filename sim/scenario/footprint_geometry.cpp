@@ -88,4 +88,31 @@ bool overlaps(const PlacedFootprint& a, const PlacedFootprint& b, double toleran
   return true;
 }
 
+double distance(const PlacedFootprint& f, const Vec2& p) {
+  if (f.circle) return std::max(0.0, (p - f.centre).norm() - f.radius);
+  const std::size_t n = f.vertices.size();
+  bool inside = true;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = f.vertices[i];
+    const Vec2 e = f.vertices[(i + 1) % n] - a, d = p - a;
+    if (e.x() * d.y() - e.y() * d.x() < 0.0) inside = false;  // right of a counter-clockwise edge
+    const double t = std::clamp(d.dot(e) / std::max(e.squaredNorm(), 1e-300), 0.0, 1.0);
+    best = std::min(best, (d - t * e).norm());
+  }
+  return inside ? 0.0 : best;
+}
+
+double separation(const PlacedFootprint& a, const PlacedFootprint& b) {
+  if (overlaps(a, b, 0.0)) return 0.0;
+  if (a.circle && b.circle) return std::max(0.0, (a.centre - b.centre).norm() - a.radius - b.radius);
+  if (a.circle) return std::max(0.0, distance(b, a.centre) - a.radius);
+  if (b.circle) return std::max(0.0, distance(a, b.centre) - b.radius);
+  // Disjoint convex polygons are nearest between a vertex of one and an edge of the other.
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& v : a.vertices) best = std::min(best, distance(b, v));
+  for (const auto& v : b.vertices) best = std::min(best, distance(a, v));
+  return best;
+}
+
 }  // namespace ramp::sim

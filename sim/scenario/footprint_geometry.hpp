@@ -1,6 +1,7 @@
 #pragma once
 // Exact geometry of footprints placed in the world, in double precision: bounds and overlap of
-// convex polygons and circles (separating axes). Used to check a scenario's start state.
+// convex polygons and circles (separating axes), distance of a point. Used to check a
+// scenario's start state and a generated scene's free space.
 
 #include <vector>
 
@@ -28,5 +29,11 @@ Bounds bounds(const PlacedFootprint& f);
 /// True when the interiors of a and b intersect by more than `tolerance` [m] along every
 /// separating axis: footprints that only touch do not overlap.
 bool overlaps(const PlacedFootprint& a, const PlacedFootprint& b, double tolerance = 1e-9);
+
+/// Distance from a point to a footprint [m]; 0 inside it.
+double distance(const PlacedFootprint& f, const Vec2& p);
+
+/// Distance between two footprints [m]; 0 when they overlap or touch.
+double separation(const PlacedFootprint& a, const PlacedFootprint& b);
 
 }  // namespace ramp::sim

@@ -4,6 +4,7 @@
 
 #include "sim/scenario/describe.hpp"
 #include "sim/scenario/format_tree.hpp"
+#include "sim/scenario/generators/registry.hpp"
 
 namespace ramp::sim {
 namespace {
@@ -96,11 +97,17 @@ void rows(const Block& b, const std::string& prefix, std::string& md) {
   }
 }
 
-std::string table(const Block& b) {
+}  // namespace
+
+std::string format_table_markdown(const Block& b) {
   std::string md = "| key | type | unit | default | allowed | meaning |\n|---|---|---|---|---|---|\n";
   rows(b, "", md);
   return md;
 }
+
+namespace {
+
+std::string table(const Block& b) { return format_table_markdown(b); }
 
 const Block& section(const char* key) { return *format::root().find(key)->block; }
 
@@ -119,6 +126,7 @@ std::vector<DocSection> doc_sections() {
       {"planner-params", planner_params_markdown()},
       {"sim", table(section("sim"))},
       {"bridge", table(section("bridge"))},
+      {"generators", gen::families_markdown()},
   };
 }
 

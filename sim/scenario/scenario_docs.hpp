@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "sim/scenario/format_tree.hpp"
+
 namespace ramp::sim {
 
 /// A generated block of scenarios/README.md: its name (in its markers) and its Markdown.
@@ -25,6 +27,9 @@ std::string doc_end(const std::string& name);
 /// `readme` with every generated block replaced by its current text; the names of blocks
 /// whose markers it lacks go to `missing`.
 std::string regenerate_readme(const std::string& readme, std::vector<std::string>& missing);
+
+/// A map's keys as a Markdown table: key, type, unit, default, allowed, meaning.
+std::string format_table_markdown(const format::Block& block);
 
 /// The table of the `planner:` keys (mode and every key of planner::for_each_param, with type,
 /// unit, default, allowed range and meaning): the block "planner-params".

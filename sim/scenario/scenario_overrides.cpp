@@ -98,7 +98,8 @@ namespace {
 
 /// Walk the override's path; with `apply` false only check it, with `apply` true create what is
 /// absent and put the value in.
-bool walk(Node& root, const Override& o, bool apply, std::vector<yaml::Problem>& problems, const Block& block) {
+bool walk(Node& root, const Override& o, bool apply, std::vector<yaml::Problem>& problems, const Block& block,
+          const std::string& root_name) {
   Node scratch;  // stands for absent levels while checking
   Node* cur = &root;
   Place ctx{Place::Kind::map, &block};
@@ -111,7 +112,7 @@ bool walk(Node& root, const Override& o, bool apply, std::vector<yaml::Problem>&
       problems.push_back({{0, o.columns[k + at], o.index}, "'" + o.text + "': " + msg});
       return false;
     };
-    const std::string here = where.empty() ? "the top level" : where;
+    const std::string here = where.empty() ? root_name : where;
     Node* next = nullptr;
     if (cur->kind == Node::Kind::seq || (cur->kind == Node::Kind::null && ctx.is_list())) {
       const std::size_t n = cur->items.size();
@@ -166,9 +167,10 @@ std::vector<Override> parse_overrides(const std::vector<std::string>& texts, std
   return out;
 }
 
-bool apply_override(Node& root, const Override& o, std::vector<yaml::Problem>& problems, const Block& block) {
-  if (!walk(root, o, false, problems, block)) return false;
-  return walk(root, o, true, problems, block);
+bool apply_override(Node& root, const Override& o, std::vector<yaml::Problem>& problems, const Block& block,
+                    const std::string& root_name) {
+  if (!walk(root, o, false, problems, block, root_name)) return false;
+  return walk(root, o, true, problems, block, root_name);
 }
 
 }  // namespace ramp::sim

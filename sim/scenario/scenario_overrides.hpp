@@ -27,10 +27,10 @@ std::optional<Override> parse_override(const std::string& text, int index, std::
 std::vector<Override> parse_overrides(const std::vector<std::string>& texts, std::vector<yaml::Problem>& problems);
 
 /// Put the override's value into `root` (a map of `block`'s keys, the scenario document by
-/// default) at its path, creating absent maps that the format allows. A path outside the
-/// format (unknown key, index out of range, a part of a scalar) adds a problem and leaves
-/// `root` unchanged.
+/// default, called `root_name` in messages) at its path, creating absent maps that the format
+/// allows. A path outside the format (unknown key, index out of range, a part of a scalar)
+/// adds a problem and leaves `root` unchanged.
 bool apply_override(yaml::Node& root, const Override& o, std::vector<yaml::Problem>& problems,
-                    const format::Block& block = format::root());
+                    const format::Block& block = format::root(), const std::string& root_name = "the top level");
 
 }  // namespace ramp::sim

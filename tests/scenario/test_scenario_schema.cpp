@@ -9,7 +9,9 @@
 
 #include <unistd.h>
 
+#include "sim/scenario/generators/registry.hpp"
 #include "sim/scenario/json_schema.hpp"
+#include "sim/scenario/scenario_writer.hpp"
 #include "test_scenario_helpers.hpp"
 #include "yaml_json.hpp"
 
@@ -95,6 +97,23 @@ TEST_CASE("every bundled scenario and the README's example are valid by the JSON
   for (std::size_t i = 0; i < texts.size(); ++i) {
     INFO(names[i] << ": " << verdicts[i]);
     CHECK(loads(texts[i]).name.size() > 0);
+    CHECK(verdicts[i] == "ok");
+  }
+}
+
+TEST_CASE("generated scenes are valid by the JSON Schema", "[scenario][schema][generators]") {
+  std::vector<std::string> names, texts;
+  for (const auto& f : gen::families())
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      const gen::Generated g = f.generate(seed, {}, "--set");
+      REQUIRE(g.scene.has_value());
+      names.push_back(std::string(f.name) + " seed " + std::to_string(seed));
+      texts.push_back(scenario_yaml(*g.scene));
+    }
+  const std::vector<std::string> verdicts = schema_verdicts(texts);
+  REQUIRE(verdicts.size() == texts.size());
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    INFO(names[i] << ": " << verdicts[i]);
     CHECK(verdicts[i] == "ok");
   }
 }

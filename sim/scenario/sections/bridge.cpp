@@ -13,16 +13,6 @@ namespace {
 using yaml::Mark;
 using yaml::Node;
 
-/// The default odometry topic of an obstacle: "<name>/odom", with characters that ROS names
-/// do not allow replaced by '_' and "obstacle_" in front of a name that starts with no letter.
-std::string default_obstacle_topic(const std::string& name) {
-  std::string n = name;
-  for (char& c : n)
-    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_')) c = '_';
-  if (n.empty() || !((n[0] >= 'a' && n[0] <= 'z') || (n[0] >= 'A' && n[0] <= 'Z'))) n = "obstacle_" + n;
-  return n + "/odom";
-}
-
 /// bridge.obstacle_odom: obstacle name -> topic; each mark moves to where its topic is given.
 void read_obstacle_topics(Checker& c, const Key& k, const Field& f, Scenario& s, std::vector<Mark>& marks) {
   if (!f.node || f.node->kind == Node::Kind::null) return;  // `obstacle_odom:` with nothing: the defaults
@@ -55,6 +45,14 @@ void read_obstacle_topics(Checker& c, const Key& k, const Field& f, Scenario& s,
 }
 
 }  // namespace
+
+std::string default_obstacle_topic(const std::string& name) {
+  std::string n = name;
+  for (char& c : n)
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_')) c = '_';
+  if (n.empty() || !((n[0] >= 'a' && n[0] <= 'z') || (n[0] >= 'A' && n[0] <= 'Z'))) n = "obstacle_" + n;
+  return n + "/odom";
+}
 
 void read_bridge(Checker& c, const Field& top, Scenario& s) {
   const Field f = Checker::get(top, "bridge");

@@ -76,6 +76,10 @@ struct Table<BridgeSpec> {
   }
 };
 
+/// The default odometry topic of an obstacle: "<name>/odom", with characters that ROS names
+/// do not allow replaced by '_' and "obstacle_" in front of a name that starts with no letter.
+std::string default_obstacle_topic(const std::string& name);
+
 /// The bridge block of `top`; without one, the defaults. Topics are checked to be distinct
 /// either way, defaults included (each obstacle's default is reported at its name).
 void read_bridge(Checker& c, const Field& top, Scenario& s);
