@@ -137,7 +137,7 @@ if(RAMP_BUILD_TESTS)
   target_compile_definitions(ramp_scenario_tests PRIVATE RAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(ramp_scenario_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
-# libFuzzer targets on the loader and the --set parser, clang only: scripts/fuzz.sh builds them
+# libFuzzer targets on the loader, the --set parser and the generators, clang only: scripts/fuzz.sh builds them
 # in build-fuzz/ (ASan + UBSan) and runs them; RAMP_FUZZ_COVERAGE builds them for llvm-cov instead.
 option(RAMP_BUILD_FUZZERS "Build the libFuzzer targets (clang; see scripts/fuzz.sh)" OFF)
 option(RAMP_FUZZ_COVERAGE "Fuzz targets with source-based coverage instead of sanitizers" OFF)
@@ -151,7 +151,7 @@ if(RAMP_BUILD_FUZZERS)
     set(RAMP_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   endif()
   target_compile_options(ramp_scenario PRIVATE -fsanitize=fuzzer-no-link ${RAMP_FUZZ_FLAGS})
-  foreach(t loader overrides)
+  foreach(t loader overrides generate)
     add_executable(ramp_fuzz_${t} tests/fuzz/fuzz_${t}.cpp)
     target_compile_options(ramp_fuzz_${t} PRIVATE -fsanitize=fuzzer ${RAMP_FUZZ_FLAGS})
     target_link_options(ramp_fuzz_${t} PRIVATE -fsanitize=fuzzer ${RAMP_FUZZ_FLAGS})

@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
-# Fuzz the scenario loader and the --set parser with libFuzzer (clang-14, ASan + UBSan), each
-# for a bounded time, on a corpus seeded from scenarios/ and tests/fuzz/corpus/. Any crash,
-# leak, timeout or out-of-memory fails the script and leaves its input in build-fuzz/findings/;
-# make it a regression case under tests/scenario/fuzz_regressions/ once fixed.
-#   scripts/fuzz.sh                      both targets, FUZZ_SECONDS each (default 45)
+# Fuzz the scenario loader, the --set parser and the scene generators with libFuzzer (clang-14,
+# ASan + UBSan), each for a bounded time, on a corpus seeded from scenarios/ and
+# tests/fuzz/corpus/ (kept in build-fuzz/corpus/ from run to run). Any crash, leak, timeout,
+# out-of-memory or broken promise (tests/fuzz/fuzz_inputs.hpp) fails the script and leaves its
+# input in build-fuzz/findings/; make it a regression case under
+# tests/scenario/fuzz_regressions/TARGET/ once fixed (test_fuzz_regressions.cpp runs them).
+#   scripts/fuzz.sh                      every target, FUZZ_SECONDS each (default 30)
 #   FUZZ_SECONDS=900 scripts/fuzz.sh     longer
 #   FUZZ_JOBS=2 scripts/fuzz.sh          parallel fuzzing jobs per target (default 1)
 #   scripts/fuzz.sh --coverage           line coverage of sim/scenario/ by the corpus (llvm-cov)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds="${FUZZ_SECONDS:-45}"
+seconds="${FUZZ_SECONDS:-30}"
 jobs="${FUZZ_JOBS:-1}"
-targets=(loader overrides)
+targets=(loader overrides generate)
 common=(-DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRAMP_BUILD_FUZZERS=ON
         -DRAMP_BUILD_TESTS=OFF -DRAMP_WITH_ROS=OFF)
 
@@ -30,7 +32,9 @@ def walk(node):
         for v in node:
             walk(v)
 walk(json.load(open("scenarios/scenario.schema.json")))
-words = sorted(keys) + ["forever", "true", "false", ".inf", ".nan", "~", "null", "hybrid", "holonomic", "direct"]
+knobs = ["obstacles", "speed", "length", "width", "stagger", "size", "turn", "statics", "movers", "aisles",
+         "aisle_width", "carts", "door"]
+words = sorted(keys) + knobs + ["forever", "true", "false", ".inf", ".nan", "~", "null", "hybrid", "holonomic", "direct"]
 with open(sys.argv[1], "w") as out:
     for w in words:
         out.write('"%s"\n' % w)
@@ -42,7 +46,7 @@ PY
 seed_corpus() {  # seed_corpus TARGET DIR
   mkdir -p "$2"
   if [ "$1" = loader ]; then cp scenarios/*.yaml tests/fuzz/corpus/loader/* "$2"/; fi
-  if [ "$1" = overrides ]; then cp tests/fuzz/corpus/overrides/* "$2"/; fi
+  if [ "$1" != loader ]; then cp tests/fuzz/corpus/"$1"/* "$2"/; fi
   if [ -d tests/scenario/fuzz_regressions/"$1" ]; then cp tests/scenario/fuzz_regressions/"$1"/* "$2"/ 2>/dev/null || true; fi
 }
 
@@ -73,10 +77,11 @@ for t in "${targets[@]}"; do
   corpus=build-fuzz/corpus/$t
   seed_corpus "$t" "$corpus"
   echo "== fuzz $t: ${seconds} s, corpus $corpus"
-  # -timeout: an input that takes longer is a hang; -rss_limit_mb: one that needs more is an OOM.
+  # -timeout: an input that takes longer is a hang (the slowest take a few ms; 25 s leaves room
+  # for a loaded machine); -rss_limit_mb: one that needs more is an out-of-memory.
   set +e
   ASAN_OPTIONS=detect_leaks=1 build-fuzz/ramp_fuzz_"$t" "$corpus" -dict=build-fuzz/scenario.dict \
-    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=16384 "${parallel[@]}" \
+    -max_total_time="$seconds" -timeout=25 -rss_limit_mb=2048 -max_len=16384 "${parallel[@]}" \
     -print_final_stats=1 -artifact_prefix=build-fuzz/findings/"$t"- > build-fuzz/fuzz-"$t".log 2>&1
   code=$?
   set -e

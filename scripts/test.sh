@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite, as CI runs it: the Release build's tests, a bounded fuzzing run of the
-# scenario loader (scripts/fuzz.sh, FUZZ_SECONDS per target, default 45), then the same suite
-# built with AddressSanitizer and UndefinedBehaviorSanitizer. Run after scripts/setup.sh.
+# scenario loader, --set and the generators (scripts/fuzz.sh, FUZZ_SECONDS per target, default
+# 30), then the same suite built with AddressSanitizer and UndefinedBehaviorSanitizer. Run
+# after scripts/setup.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
@@ -9,7 +10,7 @@ jobs="$(nproc)"
 echo "== tests (Release, build/)"
 ctest --test-dir build --output-on-failure -j "$jobs"
 
-echo "== fuzzing the scenario loader and --set (libFuzzer, build-fuzz/)"
+echo "== fuzzing the scenario loader, --set and the generators (libFuzzer, build-fuzz/)"
 scripts/fuzz.sh
 
 echo "== tests (ASan + UBSan, build-sanitize/)"

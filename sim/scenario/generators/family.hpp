@@ -27,8 +27,8 @@ struct Generated {
   std::vector<LoadError> errors;
 };
 
-constexpr int kDraws = 200;          ///< scenes drawn for one seed before the generator gives up
-constexpr int kPlacements = 100000;  ///< bodies tried in place for one seed, all draws together
+constexpr int kDraws = 50;           ///< scenes drawn for one seed before the generator gives up
+constexpr int kPlacements = 20000;   ///< bodies tried in place for one seed, all draws together
 
 /// A scene being drawn: the scenario so far and the bodies placed in it.
 class Draft {
