@@ -50,10 +50,16 @@ add_library(ramp_planner STATIC ${RAMP_PLANNER_SRC})
 target_include_directories(ramp_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ramp_planner PUBLIC Eigen3::Eigen)
 
-# ---- sim: Box2D world, scenarios, executive, metrics ----
+# ==== scenario (begin): the scenario format as its own library: yaml-cpp and the planner, no Box2D ====
+file(GLOB_RECURSE RAMP_SCENARIO_SRC CONFIGURE_DEPENDS sim/scenario/*.cpp)
+add_library(ramp_scenario STATIC ${RAMP_SCENARIO_SRC})
+target_link_libraries(ramp_scenario PUBLIC ramp_planner yaml-cpp PRIVATE nlohmann_json::nlohmann_json)
+# ==== scenario (end) ====
+
+# ---- sim: Box2D world, executive, metrics ----
 file(GLOB RAMP_SIM_SRC CONFIGURE_DEPENDS sim/*.cpp)
 add_library(ramp_sim STATIC ${RAMP_SIM_SRC})
-target_link_libraries(ramp_sim PUBLIC ramp_planner box2d::box2d yaml-cpp Threads::Threads)
+target_link_libraries(ramp_sim PUBLIC ramp_scenario box2d::box2d Threads::Threads)
 target_compile_definitions(ramp_sim PUBLIC RAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # ---- render: OpenCV drawing, MP4 and PNG, in a plugin (render/plugin.hpp) ----
@@ -203,3 +209,35 @@ if(RAMP_BUILD_TESTS)
     endif()
   endforeach()
 endif()
+
+# ==== scenario tests and fuzzers (begin) ====
+# tests/scenario/ builds against the format library alone: it needs no Box2D, OpenCV or ROS.
+if(RAMP_BUILD_TESTS)
+  file(GLOB RAMP_SCENARIO_TEST_SRC CONFIGURE_DEPENDS tests/scenario/*.cpp)
+  add_executable(ramp_scenario_tests tests/main.cpp ${RAMP_SCENARIO_TEST_SRC})
+  target_link_libraries(ramp_scenario_tests PRIVATE ramp_scenario nlohmann_json::nlohmann_json Catch2::Catch2)
+  target_compile_definitions(ramp_scenario_tests PRIVATE RAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(ramp_scenario_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
+# libFuzzer targets on the loader, the --set parser and the generators, clang only: scripts/fuzz.sh builds them
+# in build-fuzz/ (ASan + UBSan) and runs them; RAMP_FUZZ_COVERAGE builds them for llvm-cov instead.
+option(RAMP_BUILD_FUZZERS "Build the libFuzzer targets (clang; see scripts/fuzz.sh)" OFF)
+option(RAMP_FUZZ_COVERAGE "Fuzz targets with source-based coverage instead of sanitizers" OFF)
+if(RAMP_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RAMP_BUILD_FUZZERS needs clang's libFuzzer: -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  if(RAMP_FUZZ_COVERAGE)
+    set(RAMP_FUZZ_FLAGS -fprofile-instr-generate -fcoverage-mapping)
+  else()
+    set(RAMP_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  endif()
+  target_compile_options(ramp_scenario PRIVATE -fsanitize=fuzzer-no-link ${RAMP_FUZZ_FLAGS})
+  foreach(t loader overrides generate)
+    add_executable(ramp_fuzz_${t} tests/fuzz/fuzz_${t}.cpp)
+    target_compile_options(ramp_fuzz_${t} PRIVATE -fsanitize=fuzzer ${RAMP_FUZZ_FLAGS})
+    target_link_options(ramp_fuzz_${t} PRIVATE -fsanitize=fuzzer ${RAMP_FUZZ_FLAGS})
+    target_link_libraries(ramp_fuzz_${t} PRIVATE ramp_scenario)
+  endforeach()
+endif()
+# ==== scenario tests and fuzzers (end) ====

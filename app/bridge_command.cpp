@@ -17,7 +17,7 @@
 #include "bridge/halting_base.hpp"
 #include "bridge/signal_watch.hpp"
 #include "bridge/wall_clock_executive.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 namespace fs = std::filesystem;
 

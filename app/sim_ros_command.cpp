@@ -14,7 +14,7 @@
 #include "app/ros_transport.hpp"
 #include "app/summary_json.hpp"
 #include "bridge/signal_watch.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 namespace fs = std::filesystem;
 

@@ -10,7 +10,7 @@
 
 #include "render/request.hpp"
 #include "sim/executive.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::render {
 

@@ -14,7 +14,7 @@
 #include "sim/outcome.hpp"
 #include "sim/run_metrics.hpp"
 #include "sim/run_summary.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 #include "sim/trace_hash.hpp"
 #include "sim/world.hpp"
 
