@@ -15,7 +15,7 @@
 
 #include "render/video.hpp"
 #include "sim/executive.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 using namespace ramp;
 

@@ -13,7 +13,7 @@
 #include "bridge/base.hpp"
 #include "bridge/frames.hpp"
 #include "bridge/planar_odometry.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::bridge {
 

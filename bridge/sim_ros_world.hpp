@@ -15,7 +15,7 @@
 #include "bridge/stop_flag.hpp"
 #include "bridge/wall_clock_executive.hpp"
 #include "sim/run_summary.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::bridge {
 

@@ -12,7 +12,7 @@
 #include "render/request.hpp"
 #include "render/video.hpp"
 #include "sim/executive.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::render {
 

@@ -10,7 +10,7 @@
 #include <memory>
 
 #include "bridge/base.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::bridge {
 

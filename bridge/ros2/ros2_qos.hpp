@@ -2,7 +2,7 @@
 // The ROS 2 QoS profiles of the bridge's topics: ROS 2's defaults for commands; for odometry
 // the defaults or the sensor-data profile (bridge.odom_qos), as the base's driver publishes it.
 
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::bridge::ros2 {
 

@@ -7,7 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include "bridge/odometry_inbox.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 using namespace ramp;
 using namespace ramp::bridge;

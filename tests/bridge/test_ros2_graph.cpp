@@ -9,7 +9,7 @@
 
 #include "bridge/ros2/ros2_graph.hpp"
 #include "bridge/ros2/ros2_messages.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 using namespace ramp;
 using namespace ramp::bridge::ros2;
