@@ -47,6 +47,7 @@ Json summary_to_json(const sim::RunSummary& s) {
   o["rotations_in_place"] = s.rotations_in_place;
   o["imminent_collision_time"] = s.imminent_collision_time;
   o["planning_cycle_ms"] = moments_json(s.planning_cycle_ms, true);
+  o["start_ms"] = s.start_ms;
   o["control_cycle_s"] = moments_json(s.control_cycle_s, false);
   o["max_speed"] = s.max_speed;
   o["max_angular_speed"] = s.max_angular_speed;

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "planner/direct/direct_planner.hpp"
+#include "planner/oracle/oracle_planner.hpp"
 #include "planner/ramp/ramp_planner.hpp"
 
 namespace ramp::planner {
@@ -36,6 +37,14 @@ const std::vector<PlannerEntry>& planner_registry() {
                    return std::make_unique<DirectPlanner>(s.params.direct, s.robot, s.task);
                  },
                  "", false});
+    e.push_back({"oracle",
+                 "the clairvoyant bound: the minimum-time collision-free motion against the obstacles' exact future "
+                 "(simulator only)",
+                 [](const PlannerSetup& s) -> std::unique_ptr<Planner> {
+                   if (!s.future) throw std::invalid_argument("planner 'oracle' needs the obstacles' future");
+                   return std::make_unique<OraclePlanner>(s.params, s.robot, s.task, s.future);
+                 },
+                 "", true});
     return e;
   }();
   return entries;

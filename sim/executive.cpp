@@ -10,6 +10,7 @@
 #include <string>
 #include <thread>
 
+#include "planner/registry.hpp"
 #include "sim/plant.hpp"
 #include "sim/planner_lock.hpp"
 #include "sim/planner_setup.hpp"
@@ -62,7 +63,12 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   RunSummary& sum = result.summary;
   Recording& rec = result.recording;
 
-  Plant plant(sc);
+  // A clairvoyant planner's run replays its plan: the robot's own motion error is off.
+  const planner::PlannerEntry* entry = planner::find_planner(sc.planner.mode);
+  const bool clairvoyant = entry && entry->clairvoyant;
+  PlantOptions plant_options;
+  plant_options.motion_error = !clairvoyant;
+  Plant plant(sc, plant_options);
   const World& world = plant.world();
   const int n = plant.body_count();
   std::unique_ptr<planner::Planner> planner_ptr =
@@ -109,8 +115,11 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   record_frame(0.0, Twist{}, false);
   {
     auto g = lock();
-    if (!fault.check(planner.sense(0.0, observe()), "first sensing cycle", 0.0))
+    if (!fault.check(planner.sense(0.0, observe()), "first sensing cycle", 0.0)) {
+      const auto c0 = Clock::now();
       fault.check(planner.start(0.0, odometry), "start", 0.0);
+      sum.start_ms = seconds_since(c0) * 1e3;
+    }
   }
   long sense_n = 1, plan_n = 0;
   const double sense_period = 1.0 / sc.planner.cycles.sensing_hz;
@@ -208,6 +217,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   sum.planning_cycle_ms = moments(planning_ms);
   sum.control_cycle_s = moments(st.control_cycle_lengths);
   planner.report(sum.planner_report);
+  if (clairvoyant) sum.planner_report.push_back({"motion_error", 0.0, "off (" + sc.planner.mode + ")", true});
   sum.wall_time = seconds_since(wall0);
   sum.realtime_factor = sum.wall_time > 0.0 ? sum.sim_time / sum.wall_time : 0.0;
   return result;

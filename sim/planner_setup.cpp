@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "sim/obstacle_future_recorder.hpp"
+
 namespace ramp::sim {
 
 planner::PlannerSetup planner_setup(const Scenario& sc) {
@@ -15,6 +17,8 @@ planner::PlannerSetup planner_setup(const Scenario& sc) {
   s.task.goal_theta = sc.robot.goal_theta;
   s.task.goal_tolerance = sc.robot.goal_tolerance;
   s.seed = sc.seed;
+  const planner::PlannerEntry* entry = planner::find_planner(sc.planner.mode);
+  if (entry && entry->clairvoyant) s.future = record_obstacle_future(sc);
   return s;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // A scenario's planner, by its planner.mode, through the registry (planner/registry.hpp): its
-// robot, goal, region (with the world's free margin, none inside walls), parameters and seed.
+// robot, goal, region (with the world's free margin, none inside walls), parameters and seed;
+// for a clairvoyant planner also the obstacles' future (sim/obstacle_future_recorder.hpp).
 // The simulator and the bridge both plan with it.
 
 #include <functional>

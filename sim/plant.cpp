@@ -19,10 +19,11 @@ const char* to_string(Outcome o) {
   return "?";
 }
 
-Plant::Plant(const Scenario& sc)
+Plant::Plant(const Scenario& sc, const PlantOptions& opt)
     : sc_(sc),
-      world_(sc),
-      odometry_(sc.robot.start, sc.robot.motion_error.odometry, Rng::stream(sc.seed, 2)),
+      world_(sc, opt),
+      odometry_(sc.robot.start, opt.motion_error ? sc.robot.motion_error.odometry : MotionError{}.odometry,
+                Rng::stream(sc.seed, 2)),
       commands_(world_.body_count()) {
   scripts_.reserve(sc.obstacles.size());
   for (std::size_t i = 0; i < sc.obstacles.size(); ++i) scripts_.emplace_back(sc.obstacles[i], sc.seed, i);

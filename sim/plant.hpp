@@ -12,6 +12,7 @@
 #include "sim/obstacle_script.hpp"
 #include "sim/odometry.hpp"
 #include "sim/outcome.hpp"
+#include "sim/plant_options.hpp"
 #include "sim/run_metrics.hpp"
 #include "sim/run_summary.hpp"
 #include "sim/scenario.hpp"
@@ -23,7 +24,7 @@ namespace ramp::sim {
 class Plant {
  public:
   /// The world at t = 0. The plant keeps a reference to `scenario`: it must outlive the plant.
-  explicit Plant(const Scenario& scenario);
+  explicit Plant(const Scenario& scenario, const PlantOptions& options = {});
 
   const Scenario& scenario() const { return sc_; }
   const World& world() const { return world_; }

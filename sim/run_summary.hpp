@@ -32,6 +32,7 @@ struct RunSummary {
   int rotations_in_place{0};
   double imminent_collision_time{0.0};  ///< [s]
   Moments planning_cycle_ms;            ///< compute time of one planning cycle [ms]
+  double start_ms{0.0};                 ///< compute time of the planner's start() (the oracle's search) [ms]
   Moments control_cycle_s;              ///< sim-time length of control cycles [s]
   double max_speed{0.0};                ///< [m/s]
   double max_angular_speed{0.0};        ///< [rad/s]

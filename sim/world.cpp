@@ -75,7 +75,7 @@ class World::ContactListener : public b2ContactListener {
   World& world_;
 };
 
-World::World(const Scenario& sc)
+World::World(const Scenario& sc, const PlantOptions& opt)
     : world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
       listener_(std::make_unique<ContactListener>(*this)),
       dt_(1.0 / sc.sim.physics_hz) {
@@ -83,7 +83,8 @@ World::World(const Scenario& sc)
   world_->SetContactListener(listener_.get());
   bodies_.reserve(1 + sc.obstacles.size());
   add_body("robot", sc.robot.shape, sc.robot.start, false, sc.robot.limits, sc.robot.wheel_base,
-           sc.robot.motion_error, Rng::stream(sc.seed, 1));
+           opt.motion_error ? sc.robot.motion_error : MotionError{}, Rng::stream(sc.seed, 1));
+  if (!opt.robot_body) bodies_[0].body->SetEnabled(false);
   for (const auto& o : sc.obstacles)
     add_body(o.name, o.shape, o.start, o.is_static, o.limits, sc.robot.wheel_base, MotionError{}, Rng(0));
 
@@ -176,7 +177,7 @@ void World::step(const std::vector<Twist>& commands) {
   // commanded forward speed and turn rate, each change capped by the acceleration limits.
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     Body& bd = bodies_[i];
-    if (bd.is_static) continue;
+    if (bd.is_static || !bd.body->IsEnabled()) continue;
     b2Body* b = bd.body;
     const BodyKinematics k = kinematics(static_cast<int>(i));
     const Limits& lim = bd.drive->limits();
@@ -201,7 +202,7 @@ void World::step(const std::vector<Twist>& commands) {
   // Rolling constraint: cancel the sideways velocity the step's rotation left, unless touching.
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     Body& bd = bodies_[i];
-    if (bd.is_static || in_contact(static_cast<int>(i))) continue;
+    if (bd.is_static || !bd.body->IsEnabled() || in_contact(static_cast<int>(i))) continue;
     b2Body* b = bd.body;
     const BodyKinematics k = kinematics(static_cast<int>(i));
     const double th = b->GetAngle();

@@ -12,6 +12,7 @@
 
 #include "planner/types.hpp"
 #include "sim/diff_drive.hpp"
+#include "sim/plant_options.hpp"
 #include "sim/scenario.hpp"
 
 class b2World;
@@ -36,7 +37,7 @@ struct Contact {
 
 class World {
  public:
-  explicit World(const Scenario& scenario);
+  explicit World(const Scenario& scenario, const PlantOptions& options = {});
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;

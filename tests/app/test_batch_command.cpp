@@ -67,7 +67,8 @@ Csv read_csv(const std::string& path) {
 std::string deterministic_view(const std::string& path) {
   const Csv csv = read_csv(path);
   const auto wall = [](const std::string& c) {
-    return c == "wall_time" || c == "realtime_factor" || (c.rfind("planning_cycle_ms.", 0) == 0 && c != "planning_cycle_ms.n");
+    return c == "wall_time" || c == "realtime_factor" || c == "start_ms" ||
+           (c.rfind("planning_cycle_ms.", 0) == 0 && c != "planning_cycle_ms.n");
   };
   std::string view;
   for (const auto& row : csv.rows) {
