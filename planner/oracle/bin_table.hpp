@@ -1,7 +1,8 @@
 #pragma once
 // The oracle's closed set and best-f table: a flat open-addressing hash map from a bin's
-// 64-bit key to its entry (linear probing, power-of-two capacity, grown at half full). Its
-// lookups are the search's hottest memory accesses; std::unordered_map's nodes cost a cache miss each.
+// 64-bit key to its entry (linear probing, power-of-two capacity, grown at half full, key and
+// entry side by side). Its lookups are the search's hottest memory accesses: one cache line
+// each, where std::unordered_map's nodes cost a miss for the bucket and another for the node.
 
 #include <cstddef>
 #include <cstdint>
@@ -16,20 +17,25 @@ class BinTable {
 
   /// The entry of `key`, value-initialised on first use. The reference lives until the next call.
   Value& operator[](std::uint64_t key) {
-    if (2 * (size_ + 1) > keys_.size()) rehash(2 * keys_.size());
-    std::size_t i = slot(key);
-    if (keys_[i] == kEmpty) {
-      keys_[i] = key;
-      values_[i] = Value{};
+    if (2 * (size_ + 1) > slots_.size()) rehash(2 * slots_.size());
+    Slot& s = slots_[find(key)];
+    if (s.key == kEmpty) {
+      s.key = key;
+      s.value = Value{};
       ++size_;
     }
-    return values_[i];
+    return s.value;
   }
 
   std::size_t size() const { return size_; }
 
  private:
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  ///< never a key
+
+  struct Slot {
+    std::uint64_t key{kEmpty};
+    Value value{};
+  };
 
   static std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser
     x ^= x >> 30;
@@ -39,30 +45,23 @@ class BinTable {
     return x ^ (x >> 31);
   }
 
-  std::size_t slot(std::uint64_t key) const {
-    const std::size_t mask = keys_.size() - 1;
+  std::size_t find(std::uint64_t key) const {
+    const std::size_t mask = slots_.size() - 1;
     std::size_t i = mix(key) & mask;
-    while (keys_[i] != kEmpty && keys_[i] != key) i = (i + 1) & mask;
+    while (slots_[i].key != kEmpty && slots_[i].key != key) i = (i + 1) & mask;
     return i;
   }
 
   void rehash(std::size_t capacity) {
     std::size_t c = 16;
     while (c < capacity) c *= 2;
-    std::vector<std::uint64_t> keys(c, kEmpty);
-    std::vector<Value> values(c);
-    keys.swap(keys_);
-    values.swap(values_);
-    for (std::size_t j = 0; j < keys.size(); ++j)
-      if (keys[j] != kEmpty) {
-        const std::size_t i = slot(keys[j]);
-        keys_[i] = keys[j];
-        values_[i] = values[j];
-      }
+    std::vector<Slot> old(c);
+    old.swap(slots_);
+    for (const Slot& s : old)
+      if (s.key != kEmpty) slots_[find(s.key)] = s;
   }
 
-  std::vector<std::uint64_t> keys_;
-  std::vector<Value> values_;
+  std::vector<Slot> slots_;
   std::size_t size_{0};
 };
 

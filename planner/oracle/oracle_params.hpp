@@ -11,7 +11,8 @@ struct OracleParams {
   double primitive_time{0.5};  ///< each primitive holds its (v, w) targets this long: the search decides at multiples of it [s]
   int speed_levels{3};         ///< target speeds of the primitives: 0, v_max / (n - 1), ..., v_max (forward only)
   int turn_levels{5};          ///< target turn rates: -w_max .. w_max in n evenly spaced levels (odd n includes 0)
-  double cell{0.1};            ///< duplicate detection: bin of x and of y [m]
+  double cell{0.1};            ///< duplicate detection: bin of the position across the heading [m]
+  double along_cell{0.05};     ///< duplicate detection: bin of the position along the heading (how far a state has come decides what it can pass in time) [m]
   int heading_bins{24};        ///< duplicate detection: bins of the heading over a full turn
   double margin{0.01};         ///< footprints (and the world's edge) closer than this count as touching: room for tracking error [m]
   int max_expansions{400000};  ///< budget: nodes expanded before the search gives up (status `budget`)
@@ -28,7 +29,9 @@ void for_each_param(OracleParams& p, F&& f) {
     p.speed_levels);
   f(ParamInfo{"turn_levels", "", "target turn rates of the primitives: -w_max .. w_max in this many levels", 1, 15},
     p.turn_levels);
-  f(ParamInfo{"cell", "m", "duplicate detection: bin of x and y", 1e-3, 10}, p.cell);
+  f(ParamInfo{"cell", "m", "duplicate detection: bin of the position across the heading", 1e-3, 10}, p.cell);
+  f(ParamInfo{"along_cell", "m", "duplicate detection: bin of the position along the heading", 1e-3, 10},
+    p.along_cell);
   f(ParamInfo{"heading_bins", "", "duplicate detection: bins of the heading over a full turn", 1, 720},
     p.heading_bins);
   f(ParamInfo{"margin", "m", "footprints and the world's edge closer than this count as touching", 0, 1}, p.margin);

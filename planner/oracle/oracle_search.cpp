@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <queue>
@@ -49,9 +51,16 @@ struct OpenOrder {
   }
 };
 
+/// A bin's entry: the lowest f put on the open list in it; -inf once a node of it was expanded.
 struct Bin {
-  double best_f{kInf};  ///< lowest f put on the open list in this bin
-  bool closed{false};
+  double best_f{kInf};
+  bool closed() const { return best_f == -kInf; }
+};
+
+/// Step j of a primitive in the frame of its start pose: where it is, how far it turned (and
+/// that angle's cosine and sine), its speeds.
+struct PrimStep {
+  double x, y, theta, c, s, v, w;
 };
 
 /// Bounding circle of an obstacle over one primitive's time window.
@@ -82,6 +91,11 @@ class Search {
     hi_ = task.region + Vec2(m, m);
     bounded_ = std::isfinite(m);
     r_robot_ = robot.footprint.radius;
+    const int nh = std::clamp(p.heading_bins, 1, 1023);
+    for (int i = 0; i < nh; ++i) {
+      const double a = -kPi + (i + 0.5) * 2.0 * kPi / nh;
+      bin_dirs_.emplace_back(std::cos(a), std::sin(a));
+    }
     if (bounded_) {
       std::vector<FixedObstacle> fixed;
       for (int i = 0; i < fut.count(); ++i)
@@ -89,6 +103,14 @@ class Search {
       grid_.emplace(fixed, lo_, hi_, inscribed_radius(robot.footprint), p.margin, task.goal, task.goal_tolerance,
                     p.grid_cell);
     }
+    // How far anything moves in a step, for skipping steps that cannot bring a contact.
+    robot_step_ = std::max(lim_.v, std::abs(start.v)) * dt_ * (1.0 + 1e-9) + 1e-12;
+    obstacle_step_.assign(fut.count(), 0.0);
+    for (int k = 1; k < fut.step_count; ++k)
+      for (int i = 0; i < fut.count(); ++i) {
+        const Pose &a = fut.pose(k - 1, i), &b = fut.pose(k, i);
+        obstacle_step_[i] = std::max(obstacle_step_[i], std::hypot(b.x - a.x, b.y - a.y) * (1.0 + 1e-9) + 1e-12);
+      }
     // Bounding circles of the obstacles over each primitive's window (broad phase).
     const int windows = (k_end_ - k0_) / steps_per_prim_ + 1;
     windows_.resize(static_cast<std::size_t>(windows) * fut.count());
@@ -120,8 +142,8 @@ class Search {
       const Node n = nodes_[it.node];
       if (n.goal_steps > 0) return finish(r, OracleStatus::found, it.node);
       Bin& b = bins_[key(n.s, n.depth)];
-      if (b.closed) continue;
-      b.closed = true;
+      if (b.closed()) continue;
+      b.best_f = -kInf;
       if (expanded_ >= p_.max_expansions) return finish(r, OracleStatus::budget, -1);
       ++expanded_;
       expand(it.node);
@@ -166,17 +188,21 @@ class Search {
     return std::max(0.0, t - 0.5 * dt_);
   }
 
+  /// The bin of s: its position along and across its heading bin's direction (finer along:
+  /// how far a state has come decides what it can still pass in time), heading, speed and
+  /// turn-rate levels, primitive index.
   std::uint64_t key(const DriveState& s, int depth) const {
-    const auto cell = [&](double x) {
-      return static_cast<std::uint64_t>(std::clamp<long>(std::lround(std::floor(x / p_.cell)) + 32768, 0, 65535));
-    };
-    const int nh = std::max(1, p_.heading_bins);
+    const int nh = static_cast<int>(bin_dirs_.size());
     const double u = (wrap_angle(s.theta) + kPi) / (2.0 * kPi);
-    const auto ih = static_cast<std::uint64_t>(std::clamp(static_cast<int>(u * nh), 0, nh - 1));
+    const int ih = std::clamp(static_cast<int>(u * nh), 0, nh - 1);
+    const Vec2& d = bin_dirs_[ih];
+    const auto cell = [](double x, double size) {
+      return static_cast<std::uint64_t>(std::clamp<long>(std::lround(std::floor(x / size)) + 32768, 0, 65535));
+    };
     const auto iv = static_cast<std::uint64_t>(std::clamp<long>(std::lround(s.v / v_step_), 0, 15));
     const auto iw = static_cast<std::uint64_t>(std::clamp<long>(std::lround((s.w + lim_.w) / w_step_), 0, 15));
-    return cell(s.x) << 48 | cell(s.y) << 32 | ih << 22 | iv << 18 | iw << 14 |
-           static_cast<std::uint64_t>(std::min(depth, 16383));
+    return cell(s.x * d.x() + s.y * d.y(), p_.along_cell) << 48 | cell(s.y * d.x() - s.x * d.y(), p_.cell) << 32 |
+           static_cast<std::uint64_t>(ih) << 22 | iv << 18 | iw << 14 | static_cast<std::uint64_t>(std::min(depth, 16383));
   }
 
   /// Does the footprint at s touch the edge of the free box?
@@ -197,6 +223,88 @@ class Search {
     return xl < lo_.x() || yl < lo_.y() || xh > hi_.x() || yh > hi_.y();
   }
 
+  /// The steps of every primitive from the speeds (v0, w0), in the frame of their start pose:
+  /// table[p * steps_per_prim + j] is step j + 1 of primitive p. Made once per speed pair.
+  const std::vector<PrimStep>& table(double v0, double w0) {
+    const auto bits = [](double x) {
+      std::uint64_t u;
+      std::memcpy(&u, &x, sizeof u);
+      return u;
+    };
+    auto [it, fresh] = tables_.try_emplace({bits(v0), bits(w0)});
+    if (fresh) {
+      std::vector<PrimStep>& t = it->second;
+      t.reserve(prims_.size() * steps_per_prim_);
+      for (const Twist& target : prims_) {
+        DriveState s = drive_state(Pose{}, v0, w0);
+        for (int j = 0; j < steps_per_prim_; ++j) {
+          drive_step(s, target, lim_, dt_);
+          t.push_back({s.x, s.y, s.theta, s.c, s.s, s.v, s.w});
+        }
+      }
+    }
+    return it->second;
+  }
+
+  /// The state a step of a primitive (q) leads to from n.
+  static DriveState at(const DriveState& n, const PrimStep& q) {
+    DriveState s;
+    s.x = n.x + n.c * q.x - n.s * q.y;
+    s.y = n.y + n.s * q.x + n.c * q.y;
+    s.theta = n.theta + q.theta;
+    s.c = n.c * q.c - n.s * q.s;
+    s.s = n.s * q.c + n.c * q.s;
+    s.v = q.v;
+    s.w = q.w;
+    return s;
+  }
+
+  /// Follow primitive `pi` from n, starting step0: the steps it takes until it touches
+  /// something (0), reaches the goal (that step, goal set) or ends (steps_per_prim). Steps are
+  /// skipped where no contact, edge or goal can come sooner: a gap shrinks per step by at most
+  /// the robot's and the obstacle's largest step (conservative advancement on circumcircles).
+  int follow(const DriveState& n, const std::vector<PrimStep>& tab, std::size_t pi, int step0, bool& goal,
+             DriveState& out) const {
+    goal = false;
+    const PrimStep* q = tab.data() + pi * steps_per_prim_;
+    const double tol = task_.goal_tolerance;
+    int j = 1;
+    while (true) {
+      const int k = step0 + j;
+      if (k > k_end_) return 0;
+      out = at(n, q[j - 1]);
+      int skip = steps_per_prim_;  // steps after j that are certainly clear
+      if (bounded_) {
+        const double e = std::min({out.x - lo_.x(), out.y - lo_.y(), hi_.x() - out.x, hi_.y() - out.y}) - r_robot_;
+        if (e < 0.0) {
+          if (off_box(out)) return 0;
+          skip = 0;
+        } else {
+          skip = std::min(skip, static_cast<int>(e / robot_step_));
+        }
+      }
+      for (int i : near_) {
+        const Pose& o = fut_.pose(k, i);
+        const double gap = std::hypot(out.x - o.x, out.y - o.y) - r_robot_ - fut_.footprints[i].radius - p_.margin;
+        if (gap < 0.0) {
+          if (footprints_overlap(robot_.footprint, {out.x, out.y, out.theta}, fut_.footprints[i], o, p_.margin))
+            return 0;
+          skip = 0;
+        } else {
+          skip = std::min(skip, static_cast<int>(gap / (robot_step_ + obstacle_step_[i])));
+        }
+      }
+      const double g = std::hypot(out.x - task_.goal.x(), out.y - task_.goal.y()) - tol;
+      if (g <= 0.0) {
+        goal = true;
+        return j;
+      }
+      skip = std::min(skip, static_cast<int>(std::ceil(g / robot_step_)) - 1);
+      if (j == steps_per_prim_) return j;
+      j = std::min(steps_per_prim_, j + 1 + std::max(0, skip));
+    }
+  }
+
   void expand(int id) {
     const Node n = nodes_[id];
     const int step0 = k0_ + n.depth * steps_per_prim_;
@@ -210,38 +318,12 @@ class Search {
       const WindowCircle& c = windows_[w + i];
       if ((c.centre - Vec2(n.s.x, n.s.y)).norm() <= reach + c.radius) near_.push_back(i);
     }
-    const bool near_edge = bounded_ && (n.s.x - reach < lo_.x() || n.s.y - reach < lo_.y() ||
-                                        n.s.x + reach > hi_.x() || n.s.y + reach > hi_.y());
-    const double tol2 = task_.goal_tolerance * task_.goal_tolerance;
+    const std::vector<PrimStep>& tab = table(n.s.v, n.s.w);
     for (std::size_t pi = 0; pi < prims_.size(); ++pi) {
-      DriveState s = n.s;
-      int j = 1;
-      bool alive = true, goal = false;
-      for (; j <= steps_per_prim_; ++j) {
-        const int k = step0 + j;
-        if (k > k_end_) {
-          alive = false;
-          break;
-        }
-        drive_step(s, prims_[pi], lim_, dt_);
-        if (near_edge && off_box(s)) {
-          alive = false;
-          break;
-        }
-        const Pose rp{s.x, s.y, s.theta};
-        for (int i : near_)
-          if (footprints_overlap(robot_.footprint, rp, fut_.footprints[i], fut_.pose(k, i), p_.margin)) {
-            alive = false;
-            break;
-          }
-        if (!alive) break;
-        const double dx = s.x - task_.goal.x(), dy = s.y - task_.goal.y();
-        if (dx * dx + dy * dy <= tol2) {
-          goal = true;
-          break;
-        }
-      }
-      if (!alive) continue;
+      bool goal = false;
+      DriveState s;
+      const int j = follow(n.s, tab, pi, step0, goal, s);
+      if (j == 0) continue;
       Node c;
       c.s = s;
       c.parent = id;
@@ -256,7 +338,7 @@ class Search {
         if (std::isinf(h)) continue;
         f = (step0 + steps_per_prim_ - k0_) * dt_ + h;
         Bin& b = bins_[key(s, c.depth)];
-        if (b.closed || b.best_f <= f) continue;
+        if (b.best_f <= f) continue;  // closed, or as good already on the open list
         b.best_f = f;
       }
       nodes_.push_back(c);
@@ -280,9 +362,11 @@ class Search {
     for (int i : chain) {
       const Node& n = nodes_[i];
       last = &prims_[n.prim];
+      const PrimStep* q = table(s.v, s.w).data() + n.prim * steps_per_prim_;
       const int steps = n.goal_steps > 0 ? n.goal_steps : steps_per_prim_;
+      const DriveState from = s;
       for (int j = 0; j < steps; ++j) {
-        drive_step(s, *last, lim_, dt_);
+        s = at(from, q[j]);
         r.states.push_back(s);
         r.targets.push_back(*last);
       }
@@ -314,6 +398,10 @@ class Search {
   double r_robot_{0.0};
   std::optional<StaticDistance> grid_;
   std::vector<WindowCircle> windows_;
+  std::vector<Vec2> bin_dirs_;  ///< centre direction of each heading bin
+  double robot_step_{0.0};              ///< largest distance the robot's centre moves in a step [m]
+  std::vector<double> obstacle_step_;   ///< per obstacle, the largest distance its centre moves in a step [m]
+  std::map<std::pair<std::uint64_t, std::uint64_t>, std::vector<PrimStep>> tables_;  ///< by the bits of (v0, w0)
 
   std::vector<Node> nodes_;
   std::priority_queue<OpenItem, std::vector<OpenItem>, OpenOrder> open_;
