@@ -26,6 +26,7 @@
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "app/planner_modes.hpp"
+#include "planner/registry.hpp"
 #include "sim/scenario_loader.hpp"
 
 namespace fs = std::filesystem;
@@ -237,7 +238,7 @@ void add_batch_command(CLI::App& app, Action& action) {
   auto* scenarios = cmd->add_option("SCENARIO", a->scenarios, "scenario files");
   auto* runs = cmd->add_option("--runs", a->runs, "seeds 1..N (default 10)")->check(CLI::Range(1, 10'000'000));
   auto* seeds = cmd->add_option("--seeds", a->seeds, "A-B: an explicit seed range instead of --runs")->excludes(runs);
-  auto* modes = cmd->add_option("--modes", a->modes, "comma list of modes (default hybrid,holonomic)")
+  auto* modes = cmd->add_option("--modes", a->modes, "comma list of modes (default hybrid,holonomic) of " + planner::planner_names())
                     ->delimiter(',')
                     ->allow_extra_args(false);
   auto* jobs = cmd->add_option("--jobs", a->jobs, "runs at a time (default: all cores this process may use)")->check(CLI::Range(1, 4096));

@@ -13,6 +13,7 @@
 #include "app/output.hpp"
 #include "app/planner_modes.hpp"
 #include "app/summary_json.hpp"
+#include "planner/registry.hpp"
 #include "sim/scenario_loader.hpp"
 
 #ifdef RAMP_HAVE_ROS
@@ -80,6 +81,13 @@ int run_bridge(const BridgeArgs& a) {
   const sim::Scenario& sc = *loaded.scenario;
   if (!a.out.empty() && fs::exists(a.out) && !fs::is_directory(a.out)) {
     std::fprintf(stderr, "ramp bridge: --out %s: exists and is not a folder\n", a.out.c_str());
+    return kExitBadInput;
+  }
+  if (const planner::PlannerEntry* e = planner::find_planner(sc.planner.mode); e && e->clairvoyant) {
+    std::fprintf(stderr,
+                 "ramp bridge: planner '%s' is clairvoyant: it needs the obstacles' future, which only the simulator "
+                 "knows (ramp run, ramp batch)\n",
+                 sc.planner.mode.c_str());
     return kExitBadInput;
   }
 

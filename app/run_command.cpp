@@ -11,6 +11,7 @@
 #include "app/planner_modes.hpp"
 #include "app/summary_json.hpp"
 #include "app/trace_csv.hpp"
+#include "planner/registry.hpp"
 #include "render/output_file.hpp"
 #include "render/plugin.hpp"
 #include "sim/executive.hpp"
@@ -152,7 +153,7 @@ void add_run_command(CLI::App& app, Action& action) {
                                             std::string("scenarios/paper-three-dynamic.yaml)"));
   cmd->add_option("SCENARIO", a->scenario, "scenario file");
   cmd->add_option("--seed", a->seed, "override the scenario's seed")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--mode", a->mode, "override planner.mode")->check(mode_validator());
+  cmd->add_option("--mode", a->mode, "override planner.mode: " + planner::planner_names())->check(mode_validator());
   cmd->add_option("--set", a->sets, "KEY=VALUE: override a scenario value by its dotted path (repeatable)")
       ->allow_extra_args(false);  // one value each: a scenario after it stays a scenario
   cmd->add_option("--out", a->out, "output folder (default results/runs/<name>-<mode>-<seed>/)");

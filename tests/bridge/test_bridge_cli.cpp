@@ -1,5 +1,6 @@
 // `ramp sim-ros` and `ramp bridge` through the binary, the ways that need no roscore: without
-// ROS they exist and say so (exit 2); with it, bad input is exit 2 and a missing master exit 1.
+// ROS they exist and say so (exit 2); with it, bad input (a clairvoyant planner for the bridge
+// too) is exit 2 and a missing master exit 1.
 
 #include <catch2/catch.hpp>
 
@@ -39,6 +40,15 @@ TEST_CASE("sim-ros and bridge: a bad scenario is exit 2 and nothing runs", "[bri
     CHECK(r.err.find("bad.yaml:4:19: bridge.cmd_vel: 'not a topic' is not a ROS topic name") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(d / "out"));
   }
+}
+
+TEST_CASE("bridge: a clairvoyant planner (the oracle) is refused, exit 2, nothing written", "[bridge][cli]") {
+  TempDir d;
+  const Result r = run_ramp("bridge scenarios/bridge-lab.yaml --mode oracle --out " + (d / "out"));
+  INFO(r.err);
+  CHECK(r.code == 2);
+  CHECK(r.err.find("planner 'oracle' is clairvoyant") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(d / "out"));
 }
 
 TEST_CASE("sim-ros and bridge: no ROS master is exit 1 with a message", "[bridge][cli]") {

@@ -561,7 +561,7 @@ TEST_CASE("a static obstacle has no script", "[scenario][errors]") {
 
 TEST_CASE("planner: mode and every value within its ParamInfo range", "[scenario][errors]") {
   CHECK_ERROR(only_error(kBase + "planner: {mode: fast}\n"), "t.yaml", 4, 17,
-              "planner.mode: unknown mode 'fast' (one of hybrid, holonomic, direct)");
+              "planner.mode: unknown mode 'fast' (one of hybrid, holonomic, direct, oracle)");
   CHECK_ERROR(only_error(kBase + "planner: {population: 0}\n"), "t.yaml", 4, 23,
               "planner.population: must be an integer between 1 and 1024, got '0'");
   CHECK_ERROR(only_error(kBase + "planner: {population: 1025}\n"), "t.yaml", 4, 23,
