@@ -15,7 +15,7 @@ struct OracleParams {
   double along_cell{0.05};     ///< duplicate detection: bin of the position along the heading (how far a state has come decides what it can pass in time) [m]
   int heading_bins{24};        ///< duplicate detection: bins of the heading over a full turn
   double margin{0.01};         ///< footprints (and the world's edge) closer than this count as touching: room for tracking error [m]
-  int max_expansions{400000};  ///< budget: nodes expanded before the search gives up (status `budget`)
+  int max_expansions{1000000}; ///< budget: nodes expanded before the search gives up (status `budget`)
   double grid_cell{0.05};      ///< cell of the grid of distances around what never moves (heuristic, reachability) [m]
   double tail_time{1.0};       ///< after the goal, the last primitive is continued this long (a reference for the tracker) [s]
 };
