@@ -11,6 +11,7 @@
 #include "app/batch_spec.hpp"
 #include "app/batch_stats.hpp"
 #include "app/batch_tables.hpp"
+#include "app/oracle_fields.hpp"
 #include "app/output.hpp"
 #include "sim/run_summary.hpp"
 
@@ -135,7 +136,9 @@ void sort_records(std::vector<RunRecord>& records) {
   });
 }
 
-void write_results(const std::string& dir, const BatchInfo& info, const std::vector<RunRecord>& records) {
+void write_results(const std::string& dir, const BatchInfo& info, const std::vector<RunRecord>& runs) {
+  std::vector<RunRecord> records = runs;
+  add_oracle_fields(info, records);
   make_dirs(dir);
   const fs::path d(dir);
   write_file_atomic((d / "runs.csv").string(), runs_csv(records));

@@ -73,6 +73,9 @@ struct GroupStats {
   /// Runs without the goal by summary.json's failure_cause (sim::failure_causes() order, then
   /// any other cause; a run that left no summary: its outcome).
   std::vector<std::pair<std::string, std::size_t>> causes;
+  /// Collisions on seeds where the oracle found a collision-free trajectory (batches with the
+  /// mode `oracle`, app/oracle_fields.hpp), and those not shown avoidable.
+  std::size_t avoidable_collisions{0}, unshown_collisions{0};
 
   std::size_t count(const std::string& outcome) const;
   double rate(const std::string& outcome) const;  ///< count / runs, 0 without runs

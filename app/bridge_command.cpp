@@ -14,6 +14,7 @@
 #include "app/planner_modes.hpp"
 #include "app/ros_transport.hpp"
 #include "app/summary_json.hpp"
+#include "planner/registry.hpp"
 #include "bridge/halting_base.hpp"
 #include "bridge/signal_watch.hpp"
 #include "bridge/wall_clock_executive.hpp"
@@ -77,6 +78,13 @@ int run_bridge(const BridgeArgs& a) {
   if (!problems.empty()) return kExitBadInput;
   if (!a.out.empty() && fs::exists(a.out) && !fs::is_directory(a.out)) {
     std::fprintf(stderr, "ramp bridge: --out %s: exists and is not a folder\n", a.out.c_str());
+    return kExitBadInput;
+  }
+  if (const planner::PlannerEntry* e = planner::find_planner(sc.planner.mode); e && e->clairvoyant) {
+    std::fprintf(stderr,
+                 "ramp bridge: planner '%s' is clairvoyant: it needs the obstacles' future, which only the simulator "
+                 "knows (ramp run, ramp batch)\n",
+                 sc.planner.mode.c_str());
     return kExitBadInput;
   }
 

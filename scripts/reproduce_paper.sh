@@ -5,6 +5,8 @@
 # (scripts/setup.sh). Run from anywhere:
 #   scripts/reproduce_paper.sh
 #   RAMP=build-batch/ramp RUNS=200 JOBS=2 scripts/reproduce_paper.sh
+# The planners compared on the same seeds, with the clairvoyant bound (results/compare/):
+#   MODES=hybrid,holonomic,dwa,ompl,oracle OUT=results/compare scripts/reproduce_paper.sh
 # RAMP_COMMIT names the commit the binary was built from (default: this tree's, with -dirty
 # if it has uncommitted changes).
 set -euo pipefail
@@ -12,9 +14,10 @@ cd "$(dirname "$0")/.."
 
 ramp="${RAMP:-build/ramp}"
 runs="${RUNS:-100}"
-out="results/paper"
+out="${OUT:-results/paper}"
+modes="${MODES:-hybrid,holonomic}"
 args=(batch scenarios/paper-three-dynamic.yaml scenarios/paper-one-dynamic.yaml
-      scenarios/paper-two-dynamic-one-static.yaml --runs "$runs" --modes hybrid,holonomic --out "$out")
+      scenarios/paper-two-dynamic-one-static.yaml --runs "$runs" --modes "$modes" --out "$out")
 if [ -n "${JOBS:-}" ]; then args+=(--jobs "$JOBS"); fi
 
 load="$(cut -d' ' -f1-3 /proc/loadavg)"
