@@ -19,7 +19,10 @@ struct ModifyParams {
   double change_sigma{0.5};       ///< std dev of a `change` move of a knot [m]
   double insert_sigma{0.75};      ///< std dev of an inserted knot about a point of the segment it splits; 0: anywhere in the region [m]
   int max_draws{8};               ///< random draws an operator may make before giving up
-  int children_per_cycle{3};      ///< new trajectories made per planning cycle
+  int children_per_cycle{40};     ///< new trajectories made per planning cycle (at least, with a time budget)
+  /// `--realtime` and the bridge: keep making children until this much of a planning cycle is
+  /// spent (anytime); 0: children_per_cycle only. Lockstep runs count children only [ms].
+  double time_budget_ms{0.0};
 };
 
 enum class Operator { insert, remove, change, swap, crossover };

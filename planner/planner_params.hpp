@@ -30,12 +30,15 @@ struct ControlParams {
   double period{1.5};      ///< nominal control cycle: the population starts this far ahead [s]
   double min_period{0.5};  ///< no control cycle window shorter than this [s]
   int transition_steps{5};  ///< m: steps of the control cycle tried for a transition's start
+  /// hybrid: switch onto a trajectory that stops at its first knot to turn in place (no corner
+  /// curve fits there); false: only onto trajectories that curve through it.
+  bool knot_stops{true};
 };
 
 /// Collision checking of trajectories against predicted obstacles (Sec. III-C).
 struct CollisionParams {
   double safety_margin{0.02};  ///< extra distance that still counts as a collision [m]
-  double margin_growth{0.1};   ///< margin added per second of prediction (obstacles' uncertainty) [m/s]
+  double margin_growth{0.05};  ///< margin added per second of prediction (obstacles' uncertainty) [m/s]
   bool exact_footprints{false};  ///< true: exact polygons; false: circles of the circumradius
   double min_horizon{3.0};     ///< check at least this far ahead, beyond the non-holonomic portion [s]
   double edge_clearance{0.05};  ///< room for tracking error kept from walls and the world's edge [m]
@@ -47,6 +50,9 @@ struct ImminentParams {
   double resume_margin{0.5};  ///< resume only when the new trajectory is clear this much longer [s]
   double replan_after{2.0};   ///< paused this long, resume on any path replanned from where it stands [s]
   double evade_distance{0.4};  ///< paused and about to be hit: back off this far along the heading; 0: never [m]
+  /// Resume only onto a trajectory that is collision-free over its whole checked portion (not
+  /// only within t_thresh + resume_margin), unless standing where it is would be hit.
+  bool resume_feasible_only{false};
 };
 
 /// Adjust (Sec. III-D1): offset of the population by the robot's deviation from its trajectory.
@@ -56,7 +62,10 @@ struct AdjustParams {
 
 struct PlannerParams {
   std::string mode{"hybrid"};  ///< a registered planner's name (planner/registry.hpp)
-  int population{3};        ///< trajectories kept in the population
+  /// Named settings applied under the keys given (planner/profile.hpp): `tuned` (these defaults)
+  /// or `paper`.
+  std::string profile{"tuned"};
+  int population{32};       ///< trajectories kept in the population
   CycleParams cycles;
   ControlParams control;
   CollisionParams collision;
@@ -89,6 +98,9 @@ void for_each_param(P& p, F&& f) {
   f(ParamInfo{"min_control_period", "s", "shortest control-cycle window", 0.01, 60}, p.control.min_period);
   f(ParamInfo{"transition_steps", "", "m: steps of a control cycle tried for the start of a transition", 1, 100},
     p.control.transition_steps);
+  f(ParamInfo{"knot_stops", "", "hybrid: switch onto trajectories that stop at their first knot to turn in place", 0,
+              1},
+    p.control.knot_stops);
   // collision checking, imminent collision, adjust
   f(ParamInfo{"safety_margin", "m", "footprints closer than this count as colliding", 0, 10},
     p.collision.safety_margin);
@@ -110,6 +122,8 @@ void for_each_param(P& p, F&& f) {
   f(ParamInfo{"evade_distance", "m", "paused and about to be hit where it stands: back off this far (0: never)", 0,
               10},
     p.imminent.evade_distance);
+  f(ParamInfo{"resume_feasible_only", "", "resume only onto a trajectory collision-free over its checked portion", 0, 1},
+    p.imminent.resume_feasible_only);
   f(ParamInfo{"adjust_threshold", "m", "adjust: smallest change of the offset that is applied", 0, 10},
     p.adjust.threshold);
   // prediction
@@ -153,6 +167,10 @@ void for_each_param(P& p, F&& f) {
     p.modify.max_draws);
   f(ParamInfo{"children_per_cycle", "", "new trajectories made by modify in each planning cycle", 0, 1000},
     p.modify.children_per_cycle);
+  f(ParamInfo{"time_budget_ms", "ms",
+              "--realtime and bridge: keep making children until this much of a planning cycle is spent (0: off)", 0,
+              1000},
+    p.modify.time_budget_ms);
   // trajectory generation
   f(ParamInfo{"sample_dt", "s", "sample step of trajectories", 1e-3, 10}, p.trajectory.dt);
   f(ParamInfo{"lambda_start", "", "first lambda of a corner curve's control points", 0.01, 0.99},

@@ -36,12 +36,12 @@ const std::vector<PlannerEntry>& planner_registry() {
     std::vector<PlannerEntry> e;
     e.push_back({"hybrid", "RAMP-H: hybrid trajectories (a Bezier curve, then straight segments) evolved by genetic operators",
                  [](const PlannerSetup& s) -> std::unique_ptr<Planner> {
-                   return std::make_unique<RampPlanner>(s.params, s.robot, s.task, s.seed, true);
+                   return std::make_unique<RampPlanner>(s.params, s.robot, s.task, s.seed, true, s.clock);
                  },
                  "", false});
     e.push_back({"holonomic", "RAMP with straight segments and stop-and-rotate at knots (the paper's Table I baseline)",
                  [](const PlannerSetup& s) -> std::unique_ptr<Planner> {
-                   return std::make_unique<RampPlanner>(s.params, s.robot, s.task, s.seed, false);
+                   return std::make_unique<RampPlanner>(s.params, s.robot, s.task, s.seed, false, s.clock);
                  },
                  "", false});
     e.push_back({"direct", "drive straight at the goal with no avoidance: a reference, not a planner",

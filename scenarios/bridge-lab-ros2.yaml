@@ -20,7 +20,7 @@ obstacles:
     script:                # sim-ros only: the real robot2 moves on its own
       - straight: {speed: 0.3, time: 3}
       - s_motion: {speed: [0.25, 0.3], rate: [0.64, 0.8], switch: [2, 3], time: 40}
-planner: {mode: hybrid, population: 3, sensing_hz: 15}
+planner: {mode: hybrid, sensing_hz: 15}
 bridge:
   cmd_vel: /robot1/cmd_vel                 # geometry_msgs/Twist, as the Create 3 takes it
   odom: /robot1/odom

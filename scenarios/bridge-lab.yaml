@@ -19,7 +19,7 @@ obstacles:
     script:                # sim-ros only: the real Create moves on its own
       - straight: {speed: 0.33, time: 3}
       - s_motion: {speed: [0.28, 0.33], rate: [0.64, 0.8], switch: [2, 3], time: 40}
-planner: {mode: hybrid, population: 3, sensing_hz: 15}
+planner: {mode: hybrid, sensing_hz: 15}
 bridge:
   cmd_vel: /mobile_base/commands/velocity  # kobuki_node's minimal.launch
   odom: /odom                              # kobuki_node remaps mobile_base/odom to odom

@@ -25,4 +25,4 @@ obstacles:
       - wait: 1.5
       - straight: {speed: 0.3, time: 2}
       - s_motion: {speed: [0.28, 0.33], rate: [0.64, 0.8], switch: [2, 3], time: 40}
-planner: {mode: hybrid, population: 3}
+planner: {mode: hybrid}

@@ -5,8 +5,10 @@
 # (scripts/setup.sh). Run from anywhere:
 #   scripts/reproduce_paper.sh
 #   RAMP=build-batch/ramp RUNS=200 JOBS=2 scripts/reproduce_paper.sh
-# The planners compared on the same seeds, with the clairvoyant bound (results/compare/):
-#   MODES=hybrid,holonomic,dwa,ompl,oracle OUT=results/compare scripts/reproduce_paper.sh
+# RAMP-H runs with the paper's settings (planner.profile paper: a population of 3); the
+# planners compared on the same seeds with the defaults (profile tuned) and the clairvoyant
+# bound (results/compare/):
+#   PROFILE=tuned MODES=hybrid,holonomic,dwa,ompl,oracle OUT=results/compare scripts/reproduce_paper.sh
 # RAMP_COMMIT names the commit the binary was built from (default: this tree's, with -dirty
 # if it has uncommitted changes).
 set -euo pipefail
@@ -16,8 +18,10 @@ ramp="${RAMP:-build/ramp}"
 runs="${RUNS:-100}"
 out="${OUT:-results/paper}"
 modes="${MODES:-hybrid,holonomic}"
+profile="${PROFILE:-paper}"
 args=(batch scenarios/paper-three-dynamic.yaml scenarios/paper-one-dynamic.yaml
-      scenarios/paper-two-dynamic-one-static.yaml --runs "$runs" --modes "$modes" --out "$out")
+      scenarios/paper-two-dynamic-one-static.yaml --runs "$runs" --modes "$modes"
+      --set "planner.profile=$profile" --out "$out")
 if [ -n "${JOBS:-}" ]; then args+=(--jobs "$JOBS"); fi
 
 load="$(cut -d' ' -f1-3 /proc/loadavg)"

@@ -72,6 +72,7 @@ class RampPlanner::Impl {
   }
 
   PlannerParams params;
+  std::function<double()> clock;  ///< real-time runs only: the time budget's clock [s]
   RobotModel robot;
   Task task;
   bool is_hybrid;  ///< RAMP-H; false: the holonomic baseline
@@ -90,6 +91,7 @@ class RampPlanner::Impl {
 
   std::vector<Member> pop;
   std::uint64_t next_id{1};
+  std::int64_t children{0};  ///< children made by modify, all cycles
   Trajectory exec;                      ///< what the robot follows
   std::uint64_t exec_id{0};             ///< member it came from
   bool has_exec{false};
@@ -119,7 +121,9 @@ class RampPlanner::Impl {
     const Path path{m.knots};
     const BuildStatus st = hybrid() ? build_hybrid(path, s, robot.limits, params.trajectory, m.trajectory)
                                     : build_holonomic(path, s, robot.limits, params.trajectory, m.trajectory);
-    m.switchable = st != BuildStatus::no_switch && st != BuildStatus::invalid_input;
+    // Once under way, a hybrid robot takes its first knot in a curve (unless knot_stops).
+    const bool stops = st == BuildStatus::stop_at_knot && hybrid() && has_exec && !params.control.knot_stops;
+    m.switchable = st != BuildStatus::no_switch && st != BuildStatus::invalid_input && !stops;
     m.t_switch = s.t;
   }
 
@@ -132,7 +136,7 @@ class RampPlanner::Impl {
       double t_switch = 0.0;
       const BuildStatus st = build_transition(exec, t_from, window_to, params.control.transition_steps, path,
                                               robot.limits, params.trajectory, m.trajectory, t_switch);
-      m.switchable = st == BuildStatus::ok || st == BuildStatus::stop_at_knot;
+      m.switchable = st == BuildStatus::ok || (st == BuildStatus::stop_at_knot && params.control.knot_stops);
       m.t_switch = t_switch;
       return;
     }
@@ -376,7 +380,11 @@ class RampPlanner::Impl {
     if (pop.empty()) return;
     const ModifyParams& mp = params.modify;
     const TrajectoryState standing = to_trajectory_state(odom);
-    for (int c = 0; c < mp.children_per_cycle; ++c) {
+    // With a clock and a time budget, children_per_cycle is the least: more follow until the
+    // budget is spent (anytime); the clock is read once per child.
+    const bool timed = clock && mp.time_budget_ms > 0.0;
+    const double deadline = timed ? clock() + 1e-3 * mp.time_budget_ms : 0.0;
+    for (int c = 0; c < mp.children_per_cycle || (timed && clock() < deadline); ++c) {
       // One operator drawn uniformly among those that apply to the parent (a path with no
       // knot between start and goal can only take an insert).
       const std::size_t a = rng.below(static_cast<std::uint32_t>(pop.size()));
@@ -400,6 +408,7 @@ class RampPlanner::Impl {
                                                 : apply(op, child.knots, knot_box, mp, rng);
       if (!ok) continue;
       child.id = next_id++;
+      ++children;
       if (paused) {
         convert_from_state(child, standing);
       } else {
@@ -490,8 +499,10 @@ class RampPlanner::Impl {
 };
 
 RampPlanner::RampPlanner(const PlannerParams& params, const RobotModel& robot, const Task& task, std::uint64_t seed,
-                         bool hybrid)
-    : impl_(std::make_unique<Impl>(params, robot, task, seed, hybrid)) {}
+                         bool hybrid, std::function<double()> clock)
+    : impl_(std::make_unique<Impl>(params, robot, task, seed, hybrid)) {
+  impl_->clock = std::move(clock);
+}
 RampPlanner::~RampPlanner() = default;
 
 Status RampPlanner::start(double t, const BodyState& odometry) {
@@ -559,7 +570,9 @@ Status RampPlanner::sense(double t, const std::vector<ObstacleObservation>& obst
       if (!(m.evading && t < m.evade.end_time())) m.evading = m.build_evade(t);
       if (m.evading) back_off = first_collision(m.evade, t, t + horizon, m.obstacles, m.query);
     }
-    const bool clear = resume == kInf;
+    // Clear: nothing within the horizon, and (unless standing is in danger) nothing on the
+    // checked portion either, so that the robot does not resume into a collision just beyond it.
+    const bool clear = resume == kInf && (danger || !m.params.imminent.resume_feasible_only || m.pop[b].eval.feasible);
     if (clear || (resume > back_off && resume > standing)) {
       m.paused = false;
       m.evading = false;
@@ -685,6 +698,10 @@ void RampPlanner::snapshot(Snapshot& out) const {
     }
     out.predictions.push_back(std::move(pts));
   }
+}
+
+void RampPlanner::report(std::vector<ReportField>& out) const {
+  out.push_back({"children_made", static_cast<double>(impl_->children), "", false});
 }
 
 }  // namespace ramp::planner

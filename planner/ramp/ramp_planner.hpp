@@ -5,6 +5,7 @@
 // the same cycles on straight segments with stop-and-rotate at the knots (holonomic).
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 
 #include "planner/planner.hpp"
@@ -14,8 +15,10 @@ namespace ramp::planner {
 class RampPlanner final : public Planner {
  public:
   /// hybrid: RAMP-H; false: the holonomic baseline.
+  /// `clock`: seconds of a steady clock in real-time runs (empty in lockstep ones), for the
+  /// planning cycle's time budget (modify.time_budget_ms).
   RampPlanner(const PlannerParams& params, const RobotModel& robot, const Task& task, std::uint64_t seed,
-              bool hybrid);
+              bool hybrid, std::function<double()> clock = {});
   ~RampPlanner() override;
   RampPlanner(const RampPlanner&) = delete;
   RampPlanner& operator=(const RampPlanner&) = delete;
@@ -28,6 +31,8 @@ class RampPlanner final : public Planner {
   Twist command(double t, const BodyState& odometry) override;
   bool paused() const override;
   bool goal_reached() const override;
+  /// children_made: trajectories made by the genetic operators over the run.
+  void report(std::vector<ReportField>& out) const override;
   const PlannerStats& stats() const override;
   void snapshot(Snapshot& out) const override;
   ActivityReport activity(double t) const override;

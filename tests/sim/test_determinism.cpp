@@ -36,7 +36,21 @@ TEST_CASE("two runs in one process give equal hashes; another seed of an S-motio
 TEST_CASE("golden trace hash of the paper scenario with the RAMP-H planner", "[determinism]") {
   // The planner's golden: update only for a deliberate change of the planner's behaviour.
   const auto r = run_scenario(load("paper-three-dynamic.yaml"));
-  CHECK(r.summary.trace_hash == "1a19292938e0e0c4");
+  CHECK(r.summary.trace_hash == "ed35b888c9c35c26");
   const auto h = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=holonomic"}));
+  CHECK(h.summary.trace_hash == "483d6696645a04e3");
+}
+
+TEST_CASE("the paper profile plans as RAMP-H did before tuning", "[determinism]") {
+  // planner.profile=paper (a population of 3, ...): the hashes of the runs in results/paper/.
+  const auto r = run_scenario(load("paper-three-dynamic.yaml", {"planner.profile=paper"}));
+  CHECK(r.summary.trace_hash == "1a19292938e0e0c4");
+  const auto h = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=holonomic", "planner.profile=paper"}));
   CHECK(h.summary.trace_hash == "6da0ed9d100b3b98");
+  SECTION("a key given explicitly wins over the profile") {
+    const auto p = load("paper-three-dynamic.yaml", {"planner.profile=paper", "planner.population=7"});
+    CHECK(p.planner.population == 7);
+    CHECK(p.planner.modify.children_per_cycle == 3);
+    CHECK(load("paper-three-dynamic.yaml").planner.population == 32);
+  }
 }

@@ -4,9 +4,11 @@
 // each read through that planner's for_each_param overload. A new block is a Table<> below
 // and one row in Table<PlannerParams>; the loader, the docs, --set and the JSON Schema follow.
 
+#include <cstdio>
 #include <string>
 
 #include "planner/planner_params.hpp"
+#include "planner/profile.hpp"
 #include "planner/registry.hpp"
 #include "sim/scenario/key.hpp"
 
@@ -21,6 +23,32 @@ inline const Names<std::string>& planner_modes() {
     return n;
   }();
   return names;
+}
+
+/// The names of planner/profile.hpp's profiles.
+inline const Names<std::string>& planner_profiles() {
+  static const Names<std::string> names = [] {
+    Names<std::string> n;
+    for (const planner::Profile& p : planner::profiles()) n.emplace_back(p.name, p.name);
+    return n;
+  }();
+  return names;
+}
+
+/// "`tuned`: doc; `paper`: doc (population 3, ...)": the profile key's meaning.
+inline std::string planner_profiles_doc() {
+  std::string doc = "named settings of RAMP-H under the keys given here or by `--set`: ";
+  for (const planner::Profile& p : planner::profiles()) {
+    doc += std::string(&p == &planner::profiles().front() ? "`" : "; `") + p.name + "`: " + p.doc;
+    std::string values;
+    for (const auto& [key, value] : p.values) {
+      char v[32];
+      std::snprintf(v, sizeof v, "%g", value);
+      values += (values.empty() ? "" : ", ") + std::string(key) + " " + v;
+    }
+    if (!values.empty()) doc += " (" + values + ")";
+  }
+  return doc;
 }
 
 /// "`hybrid`: summary; `holonomic`: ...", the mode key's meaning from the registry.
@@ -56,6 +84,8 @@ struct Table<planner::PlannerParams> {
   static void keys(planner::PlannerParams& p, F&& f) {
     static const std::string mode_doc = planner_modes_doc();
     f(Key("mode", "", mode_doc.c_str()).called("mode"), Choice<std::string>{p.mode, planner_modes()});
+    static const std::string profile_doc = planner_profiles_doc();
+    f(Key("profile", "", profile_doc.c_str()).called("profile"), Choice<std::string>{p.profile, planner_profiles()});
     planner::for_each_param(p, [&](const planner::ParamInfo& info, auto& field) {
       f(Key(info.key, info.unit, info.doc).between(info.min, info.max), field);
     });

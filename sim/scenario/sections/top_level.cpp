@@ -1,6 +1,9 @@
 // Reading a scenario document: the top level's keys in order, each section by its reader,
 // then the bodies' overlap at the start.
 
+#include <string>
+#include <type_traits>
+
 #include "sim/scenario/block_reader.hpp"
 #include "sim/scenario/sections/read_context.hpp"
 #include "sim/scenario/sections/top_level.hpp"
@@ -26,6 +29,13 @@ std::optional<Scenario> read_scenario(Checker& c, const yaml::Node& root) {
     return true;
   });
   r.after("planner", [&](const Field& f, bool ok) {
+    // A profile sets the keys the block leaves out (--set ones are in the block by now).
+    if (const planner::Profile* profile = ok ? planner::find_profile(s.planner.profile) : nullptr)
+      planner::for_each_param(s.planner, [&](const planner::ParamInfo& info, auto& field) {
+        if (Checker::get(f, info.key).node) return;
+        for (const auto& [key, value] : profile->values)
+          if (std::string(key) == info.key) field = static_cast<std::decay_t<decltype(field)>>(value);
+      });
     const planner::PlannerEntry* e = planner::find_planner(s.planner.mode);
     if (ok && e && !e->make) {
       const Field mode = Checker::get(f, "mode");
