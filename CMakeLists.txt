@@ -6,6 +6,7 @@ project(ramp_h LANGUAGES CXX VERSION 0.1.0)
 option(RAMP_BUILD_TESTS "Build the Catch2 tests" ON)
 option(RAMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(RAMP_WITH_ROS "Build the ROS 1 hardware bridge when ROS is found" ON)
+option(RAMP_WITH_OMPL "Build the OMPL baseline planner (planner/ompl/) when OMPL is found" ON)
 option(RAMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -42,11 +43,43 @@ foreach(m core imgproc imgcodecs videoio)
 endforeach()
 
 # ---- planner: pure C++ and Eigen; a folder per planner (planner/ompl/ is its own target) ----
+# Three targets, no cycle between them:
+#   ramp_planner_core  every planner but planner/ompl/, and the pieces they share (Eigen only);
+#   ramp_planner_ompl  planner/ompl/ on OMPL (optional: RAMP_WITH_OMPL and OMPL found);
+#   ramp_planner       the registry (planner/registry.cpp), the one file that names every
+#                      planner: it links the core and, in a build with OMPL, ramp_planner_ompl,
+#                      and is compiled with RAMP_HAVE_OMPL then. Without OMPL its `ompl` entry
+#                      has no factory and says how to get one. Everything else links ramp_planner.
 file(GLOB_RECURSE RAMP_PLANNER_SRC CONFIGURE_DEPENDS planner/*.cpp)
 list(FILTER RAMP_PLANNER_SRC EXCLUDE REGEX ".*/planner/ompl/.*")
-add_library(ramp_planner STATIC ${RAMP_PLANNER_SRC})
-target_include_directories(ramp_planner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ramp_planner PUBLIC Eigen3::Eigen)
+list(REMOVE_ITEM RAMP_PLANNER_SRC ${PROJECT_SOURCE_DIR}/planner/registry.cpp)
+add_library(ramp_planner_core STATIC ${RAMP_PLANNER_SRC})
+target_include_directories(ramp_planner_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ramp_planner_core PUBLIC Eigen3::Eigen)
+
+set(RAMP_HAVE_OMPL OFF)
+if(RAMP_WITH_OMPL)
+  find_package(ompl QUIET)  # Debian's libompl-dev: /usr/share/ompl/cmake/omplConfig.cmake
+  if(ompl_FOUND)
+    set(RAMP_HAVE_OMPL ON)
+  else()
+    message(STATUS "OMPL not found: the `ompl` planner is left out (install libompl-dev, e.g. with scripts/setup.sh)")
+  endif()
+endif()
+add_library(ramp_planner STATIC planner/registry.cpp)
+target_link_libraries(ramp_planner PUBLIC ramp_planner_core)
+if(RAMP_HAVE_OMPL)
+  file(GLOB RAMP_PLANNER_OMPL_SRC CONFIGURE_DEPENDS planner/ompl/*.cpp)
+  add_library(ramp_planner_ompl STATIC ${RAMP_PLANNER_OMPL_SRC})
+  # OMPL's include list also names /usr/include, which as a system directory would break
+  # libstdc++'s #include_next; Eigen comes through Eigen3::Eigen.
+  set(RAMP_OMPL_INCLUDE_DIRS ${OMPL_INCLUDE_DIRS})
+  list(REMOVE_ITEM RAMP_OMPL_INCLUDE_DIRS /usr/include)
+  target_include_directories(ramp_planner_ompl SYSTEM PRIVATE ${RAMP_OMPL_INCLUDE_DIRS})
+  target_link_libraries(ramp_planner_ompl PUBLIC ramp_planner_core PRIVATE ${OMPL_LIBRARIES})
+  target_link_libraries(ramp_planner PUBLIC ramp_planner_ompl)
+  target_compile_definitions(ramp_planner PUBLIC RAMP_HAVE_OMPL=1)  # tests of planner/ompl/ too
+endif()
 
 # ---- sim: Box2D world, scenarios, executive, metrics ----
 file(GLOB RAMP_SIM_SRC CONFIGURE_DEPENDS sim/*.cpp)

@@ -5,6 +5,12 @@
 
 namespace ramp::planner {
 
+bool overlaps(const Pose& robot, const PredictedObstacle& o, const Pose& ob, double margin, const CollisionQuery& q,
+              double& gap) {
+  gap = std::hypot(robot.x - ob.x, robot.y - ob.y) - q.robot->radius - o.footprint.radius - margin;
+  return q.exact ? footprints_overlap(*q.robot, robot, o.footprint, ob, margin) : gap < 0.0;
+}
+
 CollisionResult check_collisions(const Trajectory& traj, double t_a, double t_b, double t_b_standing,
                                  const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q) {
   CollisionResult r;
@@ -37,9 +43,8 @@ CollisionResult check_collisions(const Trajectory& traj, double t_a, double t_b,
       // standing one may start); a standing obstacle checked beyond t_b keeps the base margin.
       const double ahead = standing && s.t > t_b ? 0.0 : s.t - o.prediction.sensed_at();
       const double margin = q.margin + q.margin_growth * std::max(0.0, ahead);
-      const double gap = std::hypot(robot.x - ob.x, robot.y - ob.y) - q.robot->radius - o.footprint.radius - margin;
-      const bool hit = q.exact ? footprints_overlap(*q.robot, robot, o.footprint, ob, margin) : gap < 0.0;
-      if (hit) {
+      double gap = 0.0;
+      if (overlaps(robot, o, ob, margin, q, gap)) {
         r.time = s.t;
         return r;
       }

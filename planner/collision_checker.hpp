@@ -30,6 +30,12 @@ struct CollisionQuery {
   Vec2 hi{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
 };
 
+/// The robot at pose `robot` against obstacle o at pose `ob`, closer than `margin` [m] (q.exact:
+/// the exact footprints; else their circumcircles)? `gap` gets the distance between the
+/// circumcircles less the margin [m].
+bool overlaps(const Pose& robot, const PredictedObstacle& o, const Pose& ob, double margin, const CollisionQuery& q,
+              double& gap);
+
 /// What check_collisions() found.
 struct CollisionResult {
   double time{std::numeric_limits<double>::infinity()};       ///< first collision [s]; +inf if none

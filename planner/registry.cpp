@@ -4,6 +4,9 @@
 
 #include "planner/direct/direct_planner.hpp"
 #include "planner/ramp/ramp_planner.hpp"
+#ifdef RAMP_HAVE_OMPL  // the build has OMPL and the target ramp_planner_ompl (CMakeLists.txt)
+#include "planner/ompl/ompl_planner.hpp"
+#endif
 
 namespace ramp::planner {
 
@@ -36,6 +39,20 @@ const std::vector<PlannerEntry>& planner_registry() {
                    return std::make_unique<DirectPlanner>(s.params.direct, s.robot, s.task);
                  },
                  "", false});
+    e.push_back({"ompl",
+                 "OMPL baseline: RRTConnect on a Dubins space from the robot's state against the obstacles' "
+                 "predictions, simplified, replanned when the path is predicted to collide and at a fixed rate",
+#ifdef RAMP_HAVE_OMPL
+                 [](const PlannerSetup& s) -> std::unique_ptr<Planner> {
+                   return std::make_unique<OmplPlanner>(s.params, s.robot, s.task, s.seed, s.clock);
+                 },
+                 "",
+#else
+                 nullptr,
+                 "ramp was built without OMPL; install libompl-dev (e.g. with scripts/setup.sh) and configure the "
+                 "build again (cmake -S . -B build, with RAMP_WITH_OMPL on, its default)",
+#endif
+                 false});
     return e;
   }();
   return entries;

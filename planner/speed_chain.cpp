@@ -2,18 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ramp::planner {
 
 namespace {
 constexpr double kSpeedTol = 1e-9;  // relative slack on the start and end speeds
 constexpr double kMinLength = 1e-9;  // straights shorter than this are dropped [m]
+}  // namespace
+
+double SpeedChain::piece_vmax(const Piece& p, const Limits& lim) {
+  // A straight's speed is capped by v_max in the forward pass; an arc also by w_max R.
+  return p.kind == Kind::arc ? lim.w / std::abs(p.curvature) : std::numeric_limits<double>::infinity();
 }
 
 bool SpeedChain::add_straight(const Vec2& a, const Vec2& b) {
   if (n_ == kMaxPieces) return false;
   Piece& p = p_[n_++];
-  p.curve = false;
+  p.kind = Kind::straight;
   p.a = a;
   const Vec2 d = b - a;
   p.length = d.norm();
@@ -25,11 +31,22 @@ bool SpeedChain::add_straight(const Vec2& a, const Vec2& b) {
 bool SpeedChain::add_curve(const BezierCurve& c, const CurveCheck& k) {
   if (n_ == kMaxPieces) return false;
   Piece& p = p_[n_++];
-  p.curve = true;
+  p.kind = Kind::curve;
   p.bezier = c;
   p.check = k;
   p.s0 = c.speed_factor(0.0);
   p.s1 = c.speed_factor(1.0);
+  return true;
+}
+
+bool SpeedChain::add_arc(const Vec2& a, double heading, double curvature, double length) {
+  if (n_ == kMaxPieces || !(curvature != 0.0)) return false;
+  Piece& p = p_[n_++];
+  p.kind = Kind::arc;
+  p.a = a;
+  p.heading = heading;
+  p.curvature = curvature;
+  p.length = length > kMinLength ? length : 0.0;
   return true;
 }
 
@@ -39,8 +56,8 @@ bool SpeedChain::plan(double v_start, double v_end, const Limits& lim) {
   cap[n_] = v_end;
   for (int i = n_ - 1; i >= 0; --i) {
     const Piece& p = p_[i];
-    if (!p.curve) {
-      cap[i] = std::sqrt(cap[i + 1] * cap[i + 1] + 2.0 * lim.a * p.length);
+    if (p.kind != Kind::curve) {
+      cap[i] = std::min(piece_vmax(p, lim), std::sqrt(cap[i + 1] * cap[i + 1] + 2.0 * lim.a * p.length));
     } else {
       const double ud_out = std::min(p.check.ud_max, cap[i + 1] / p.s1);
       cap[i] = p.s0 * std::min(p.check.ud_max, std::sqrt(ud_out * ud_out + 2.0 * p.check.udd_max));
@@ -52,8 +69,8 @@ bool SpeedChain::plan(double v_start, double v_end, const Limits& lim) {
   for (int i = 0; i < n_; ++i) {
     const Piece& p = p_[i];
     double out;
-    if (!p.curve) {
-      out = std::min({cap[i + 1], lim.v, std::sqrt(v * v + 2.0 * lim.a * p.length)});
+    if (p.kind != Kind::curve) {
+      out = std::min({cap[i + 1], lim.v, piece_vmax(p, lim), std::sqrt(v * v + 2.0 * lim.a * p.length)});
     } else {
       const double ud = v / p.s0;
       out = p.s1 * std::min({cap[i + 1] / p.s1, p.check.ud_max, std::sqrt(ud * ud + 2.0 * p.check.udd_max)});
@@ -67,11 +84,13 @@ void SpeedChain::append_to(Trajectory& out, const Limits& lim) const {
   Profile1D prof;
   for (int i = 0; i < n_; ++i) {
     const Piece& p = p_[i];
-    if (!p.curve) {
+    if (p.kind != Kind::curve) {
       if (!(p.length > 0.0)) continue;
-      const ProfileInput in{0.0, speed_[i], p.length, std::min(speed_[i + 1], lim.v), lim.v, lim.a};
+      const double vmax = std::min(lim.v, piece_vmax(p, lim));
+      const ProfileInput in{0.0, speed_[i], p.length, std::min(speed_[i + 1], vmax), vmax, lim.a};
       compute_profile(in, prof);
-      out.add_straight(p.a, p.dir, prof);
+      if (p.kind == Kind::arc) out.add_arc(p.a, p.heading, p.curvature, prof);
+      else out.add_straight(p.a, p.dir, prof);
     } else {
       u_profile(p.check, speed_[i] / p.s0, speed_[i + 1] / p.s1, prof);
       out.add_bezier(p.bezier, prof);

@@ -10,6 +10,7 @@ const char* to_string(SegmentType t) {
     case SegmentType::straight: return "straight";
     case SegmentType::rotate: return "rotate";
     case SegmentType::bezier: return "bezier";
+    case SegmentType::arc: return "arc";
   }
   return "?";
 }
@@ -55,6 +56,17 @@ void Segment::eval(double t, int& phase, TrajectoryState& s) const {
     case SegmentType::bezier:
       s = curve.state(std::clamp(q.p, 0.0, 1.0), q.v, q.a);
       break;
+    case SegmentType::arc: {
+      const double th = theta0 + curvature * q.p;
+      s.x = origin.x() + std::sin(th) / curvature;
+      s.y = origin.y() - std::cos(th) / curvature;
+      s.theta = wrap_near(th);
+      s.v = q.v;
+      s.w = curvature * q.v;
+      s.a = q.a;
+      s.alpha = curvature * q.a;
+      break;
+    }
   }
   s.t = t;
 }
@@ -99,6 +111,15 @@ void Trajectory::add_bezier(const BezierCurve& c, const Profile1D& u) {
   s.curve = c;
   s.profile = u;
   nonholonomic_end_ = s.t_end;
+}
+
+void Trajectory::add_arc(const Vec2& from, double theta0, double curvature, const Profile1D& p) {
+  Segment& s = push(SegmentType::arc, p.duration());
+  // The centre, a radius to the left of the heading (to the right when curvature < 0).
+  s.origin = from + Vec2(-std::sin(theta0), std::cos(theta0)) / curvature;
+  s.theta0 = theta0;
+  s.curvature = curvature;
+  s.profile = p;
 }
 
 void Trajectory::append_portion(const Trajectory& src, double t_a, double t_b) {

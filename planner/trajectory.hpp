@@ -1,6 +1,7 @@
 #pragma once
 // A trajectory in configuration-time space: typed segments (straight, rotation in place, Bezier
-// curve), each evaluated analytically from its own 1-DOF profile, plus samples at a fixed step.
+// curve, circular arc), each evaluated analytically from its own 1-DOF profile, plus samples at a
+// fixed step.
 // Times are absolute: the trajectory starts at start_time() (not 0), because the planner
 // concatenates pieces of trajectories at control cycles.
 
@@ -19,6 +20,7 @@ enum class SegmentType : std::uint8_t {
   straight,  ///< along a fixed heading, distance profile (may brake to rest)
   rotate,    ///< in place, angle profile; also a hold (empty profile)
   bezier,    ///< quadratic Bezier curve, u-profile: the non-holonomic part
+  arc,       ///< circular arc of constant curvature, distance profile (a Dubins path's turns)
 };
 
 const char* to_string(SegmentType t);
@@ -28,10 +30,11 @@ struct Segment {
   double t_begin{0.0};  ///< absolute start [s]
   double t_end{0.0};    ///< absolute end [s]
   double t_ref{0.0};    ///< absolute time of the profile's t = 0 [s]; < t_begin when clipped
-  Vec2 origin{0.0, 0.0};  ///< straight: point at profile distance 0; rotate: the position [m]
+  Vec2 origin{0.0, 0.0};  ///< straight: point at profile distance 0; rotate: the position; arc: the centre [m]
   Vec2 dir{1.0, 0.0};     ///< straight: unit direction of travel
-  double theta0{0.0};     ///< straight: heading; rotate: heading at profile angle 0 [rad]
-  Profile1D profile;      ///< straight: distance [m]; rotate: angle turned [rad]; bezier: u [-]
+  double theta0{0.0};     ///< straight: heading; rotate: heading at profile angle 0; arc: at distance 0 [rad]
+  double curvature{0.0};  ///< arc: signed curvature 1/R, > 0 turning left [1/m]
+  Profile1D profile;      ///< straight, arc: distance [m]; rotate: angle turned [rad]; bezier: u [-]
   BezierCurve curve;      ///< bezier only
 
   double duration() const { return t_end - t_begin; }
@@ -62,6 +65,9 @@ class Trajectory {
   void add_rotation(const Vec2& at, double theta0, const Profile1D& q);
   /// Append a Bezier curve driven by u-profile u (from u = 0 to u = 1).
   void add_bezier(const BezierCurve& c, const Profile1D& u);
+  /// Append a circular arc from `from` at heading theta0 with signed curvature (nonzero, > 0
+  /// turning left), driven by distance profile s.
+  void add_arc(const Vec2& from, double theta0, double curvature, const Profile1D& s);
   /// Append src's segments overlapping [t_a, t_b], clipped (t_a must be end_time()); beyond
   /// src's end the robot holds src's last state.
   void append_portion(const Trajectory& src, double t_a, double t_b);

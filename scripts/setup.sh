@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake pkg-config git
-  libbox2d-dev libeigen3-dev libyaml-cpp-dev catch2 libcli11-dev nlohmann-json3-dev libbenchmark-dev
+  libbox2d-dev libeigen3-dev libyaml-cpp-dev catch2 libcli11-dev nlohmann-json3-dev libbenchmark-dev libompl-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev ffmpeg
   python3 python3-yaml python3-matplotlib
   ros-core libroscpp-dev libgeometry-msgs-dev libnav-msgs-dev python3-rosmaster
