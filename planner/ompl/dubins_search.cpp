@@ -1,8 +1,6 @@
 #include "planner/ompl/dubins_search.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -86,8 +84,6 @@ class DubinsSpace final : public ob::DubinsStateSpace {
       first = false;
     }
     interpolate(from, path, t, state);  // OMPL's walk along the pieces
-    const Pose f = pose_of(from), g = pose_of(to), r = pose_of(state);
-    if (std::getenv("DUBDBG")) fprintf(stderr, "interp (%.6f %.6f %.6f)->(%.6f %.6f %.6f) t=%.4f -> (%.6f %.6f %.6f) d=%.6f rem=%.6f\n", f.x, f.y, f.theta, g.x, g.y, g.theta, t, r.x, r.y, r.theta, distance(from, to), distance(state, to));
   }
   unsigned int validSegmentCount(const ob::State* a, const ob::State* b) const override {
     return std::max(1u, static_cast<unsigned int>(std::ceil(distance(a, b) / step_)));

@@ -56,6 +56,7 @@ struct OmplPlanner::Impl {
   bool started{false};
   bool at_goal{false};
   bool braking{false};  ///< stopped: the followed path collides soon, or there is none
+  bool exec_clear{false};  ///< the followed path was clear at the last sensing cycle
   BodyState odom;
   std::vector<PredictedObstacle> obstacles;
 
@@ -134,6 +135,7 @@ struct OmplPlanner::Impl {
     has_candidate = false;
     pending = false;
     braking = false;
+    exec_clear = std::isinf(first_hit(exec, t));
     ++taken;
   }
 };
@@ -159,6 +161,7 @@ Status OmplPlanner::sense(double t, const std::vector<ObstacleObservation>& obst
   for (const auto& o : obstacles) m.obstacles.push_back({o.footprint, Prediction(o.state, m.params.prediction)});
   if (!m.started || m.at_goal || !m.has_exec || m.braking) return m.braking ? Status::paused : Status::ok;
   const double hit = m.first_hit(m.exec, t);
+  m.exec_clear = std::isinf(hit);
   if (hit <= t + m.p.brake_time) {
     m.braking = true;
     ++m.brakes;
@@ -205,6 +208,16 @@ Twist OmplPlanner::command(double t, const BodyState& odometry) {
 bool OmplPlanner::paused() const { return impl_->braking; }
 bool OmplPlanner::goal_reached() const { return impl_->at_goal; }
 const PlannerStats& OmplPlanner::stats() const { return impl_->stats; }
+
+ActivityReport OmplPlanner::activity(double /*t*/) const {
+  const Impl& m = *impl_;
+  ActivityReport r;
+  r.judged_clear = m.has_exec && m.exec_clear;
+  if (m.at_goal) r.activity = Activity::at_goal;
+  else if (m.braking) r.activity = Activity::paused;
+  else r.activity = m.has_exec ? Activity::following : Activity::none;  // Dubins paths never turn in place
+  return r;
+}
 
 void OmplPlanner::snapshot(Snapshot& out) const {
   const Impl& m = *impl_;

@@ -38,6 +38,7 @@ class OmplPlanner final : public Planner {
   bool paused() const override;
   bool goal_reached() const override;
   const PlannerStats& stats() const override;
+  ActivityReport activity(double t) const override;
   void snapshot(Snapshot& out) const override;
   void report(std::vector<ReportField>& out) const override;
 
