@@ -16,6 +16,7 @@
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
 
 #include "planner/dubins_curve.hpp"
 #include "planner/rng.hpp"
@@ -140,6 +141,53 @@ class GoalPoint final : public ob::GoalSampleableRegion {
   Vec2 goal_;
   double heading_, spread_;
   Rng& draw_;
+};
+
+/// OMPL's exact linear nearest neighbour (the first element of the smallest distance), with
+/// the same answers for less work:
+/// - pruned: a Dubins curve is never shorter than the straight line between its ends, so an
+///   element no nearer in a straight line than the nearest so far is skipped without its curve;
+/// - incremental: RRTConnect's connect loop asks again for the same state after each node it
+///   adds, and its trees only grow during a plan; the answer for the same state is then the
+///   previous one or one of the elements added since, so only those are looked at.
+template <typename M>
+class NearestDubins final : public ompl::NearestNeighborsLinear<M> {
+ public:
+  void clear() override {
+    ompl::NearestNeighborsLinear<M>::clear();
+    scanned_ = 0;
+  }
+  bool remove(const M& data) override {
+    scanned_ = 0;
+    return ompl::NearestNeighborsLinear<M>::remove(data);
+  }
+  M nearest(const M& data) const override {
+    const auto& all = this->data_;
+    const Pose q = pose_of(data->state);
+    if (scanned_ == 0 || scanned_ > all.size() || q.x != last_.x || q.y != last_.y || q.theta != last_.theta) {
+      scanned_ = 0;
+      pos_ = 0;
+      dmin_ = 0.0;
+      last_ = q;
+    }
+    for (std::size_t i = scanned_; i < all.size(); ++i) {
+      if (i > 0) {
+        const Pose e = pose_of(all[i]->state);
+        if (std::hypot(e.x - q.x, e.y - q.y) >= dmin_) continue;
+      }
+      const double d = this->distFun_(all[i], data);
+      if (i == 0 || dmin_ > d) pos_ = i, dmin_ = d;
+    }
+    scanned_ = all.size();
+    if (all.empty()) throw ompl::Exception("No elements found in nearest neighbors data structure");
+    return all[pos_];
+  }
+
+ private:
+  mutable std::size_t scanned_{0};  ///< elements looked at for `last_`
+  mutable std::size_t pos_{0};      ///< the nearest of them
+  mutable double dmin_{0.0};        ///< its distance [m]
+  mutable Pose last_;               ///< the state asked for
 };
 
 /// OMPL's simplifier with its RNG seeded by us.
@@ -333,7 +381,7 @@ struct DubinsSearch::Impl {
       // Exact nearest neighbours: OMPL's default on a non-metric space, the approximate
       // NearestNeighborsSqrtApprox, can keep RRTConnect's connect loop, which checks no
       // termination condition, extending from other nodes for ever (seen on a free square).
-      rrt.setNearestNeighbors<ompl::NearestNeighborsLinear>();
+      rrt.setNearestNeighbors<NearestDubins>();
       rrt.setProblemDefinition(pdef);
       rrt.setup();
       const ob::PlannerTerminationCondition ptc([&] {

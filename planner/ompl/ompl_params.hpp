@@ -12,7 +12,7 @@ struct OmplParams {
   /// path may be driven at full speed within w_max.
   double turning_radius_factor{1.0};
   double range{0.8};             ///< RRTConnect's range: the longest motion added to a tree [m]
-  int iterations{1500};          ///< lockstep runs: RRTConnect iterations a plan may take [-]
+  int iterations{300};           ///< lockstep runs: RRTConnect iterations a plan may take [-]
   double time_limit{0.05};       ///< real-time runs: wall time a plan's search may take [s]
   int simplify_steps{40};        ///< attempts of reduceVertices and of shortcutPath on a path found [-]
   double replan_period{1.0};     ///< replan at least this often while a path is followed [s]
