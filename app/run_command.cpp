@@ -18,7 +18,7 @@
 #include "render/plugin.hpp"
 #include "render/video.hpp"
 #include "sim/executive.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 namespace fs = std::filesystem;
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "bench/planning_cycle_counters.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 #ifdef RAMP_HAVE_OMPL
 #include "planner/ompl/dubins_search.hpp"

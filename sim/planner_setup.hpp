@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "planner/registry.hpp"
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace ramp::sim {
 
