@@ -36,6 +36,7 @@ PlannerSetup paper_setup(std::uint64_t seed = 1) {
   return s;
 }
 
+#ifdef RAMP_HAVE_OMPL  // what the runs of the planner below need
 BodyState at(double t, double x, double y, double theta, double v = 0.0, double w = 0.0) {
   BodyState b;
   b.t = t;
@@ -110,6 +111,8 @@ Drive drive(Planner& p, const PlannerSetup& s, const std::function<std::vector<O
   return d;
 }
 
+
+#endif  // RAMP_HAVE_OMPL
 }  // namespace
 
 TEST_CASE("the ompl planner is registered; in a build without OMPL it explains", "[planner][ompl]") {
