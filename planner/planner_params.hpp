@@ -11,6 +11,7 @@
 #include "planner/cost_terms.hpp"
 #include "planner/goal_controller.hpp"
 #include "planner/genetic_operators.hpp"
+#include "planner/ompl/ompl_params.hpp"
 #include "planner/oracle/oracle_params.hpp"
 #include "planner/param_info.hpp"
 #include "planner/prediction.hpp"
@@ -77,6 +78,7 @@ struct PlannerParams {
   TrajectoryParams trajectory;
   TrackingParams tracking;
   DirectParams direct;
+  OmplParams ompl;  ///< the `ompl` planner's block, `planner: {ompl: {...}}`
   OracleParams oracle;  ///< the `oracle:` block
 };
 

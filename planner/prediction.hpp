@@ -6,6 +6,7 @@
 //   standing        |v| <  v_eps                 the position stays (self-rotation keeps it)
 
 #include <cmath>
+#include <vector>
 
 #include "planner/types.hpp"
 
@@ -38,5 +39,8 @@ class Prediction {
   Motion motion_{Motion::standing};
   double t0_{0.0}, x0_{0.0}, y0_{0.0}, th0_{0.0}, v_{0.0}, w_{0.0}, horizon_{0.0};
 };
+
+/// Predicted centres from t to t + horizon every `step` [s], for drawing.
+std::vector<Vec2> predicted_centres(const Prediction& p, double t, double horizon, double step);
 
 }  // namespace ramp::planner

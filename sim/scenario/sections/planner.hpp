@@ -77,6 +77,12 @@ struct Table<planner::OracleParams> : ParamBlock<planner::OracleParams> {
 };
 
 template <>
+struct Table<planner::OmplParams> : ParamBlock<planner::OmplParams> {
+  static constexpr const char* name = "ompl";
+  static constexpr const char* what = "a map of the ompl planner's settings";
+};
+
+template <>
 struct Table<planner::PlannerParams> {
   static constexpr const char* name = "planner";
   static constexpr const char* what = "a map of planner settings";
@@ -89,6 +95,7 @@ struct Table<planner::PlannerParams> {
     planner::for_each_param(p, [&](const planner::ParamInfo& info, auto& field) {
       f(Key(info.key, info.unit, info.doc).between(info.min, info.max), field);
     });
+    f(Key("ompl", "", "settings of the `ompl` planner").documented_inline(), p.ompl);
     f(Key("oracle", "", "settings of the `oracle` planner's search").documented_inline(), p.oracle);
   }
 };
