@@ -43,6 +43,33 @@ struct CollisionResult {
 CollisionResult check_collisions(const Trajectory& traj, double t_a, double t_b, double t_b_standing,
                                  const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q);
 
+/// The same over samples already taken (e.g. a rollout that is no Trajectory), in time order:
+/// every sample up to t_b_standing is checked.
+CollisionResult check_collisions(SampleRange samples, double t_b, double t_b_standing,
+                                 const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q);
+
+/// The obstacles' predicted poses at a fixed list of times, to check many robot trajectories
+/// sampled at those same times (the rollouts of a dynamic window) with one evaluation of each
+/// prediction per time.
+class PredictedPoses {
+ public:
+  /// Each obstacle's predicted pose at each of `times` [s].
+  void fill(const std::vector<PredictedObstacle>& obstacles, const std::vector<double>& times);
+  std::size_t times() const { return n_ == 0 ? 0 : poses_.size() / n_; }
+  /// Obstacle i's pose at the k-th time.
+  const Pose& at(std::size_t k, std::size_t i) const { return poses_[k * n_ + i]; }
+
+ private:
+  std::size_t n_{0};
+  std::vector<Pose> poses_;
+};
+
+/// The same as the check over samples above, with the obstacles' poses of `poses` (filled from
+/// `obstacles`): the k-th sample must be at the table's k-th time (samples past the table's end
+/// evaluate the predictions).
+CollisionResult check_collisions(SampleRange samples, const PredictedPoses& poses, double t_b, double t_b_standing,
+                                 const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q);
+
 /// Time of the first sample of `traj` in [t_a, t_b] at which the robot's centre is outside
 /// [q.lo, q.hi] or the robot overlaps an obstacle's prediction, grown by margin + margin_growth (t - t_sensed) (each obstacle only up to its
 /// prediction's horizon); +inf when there is none, or when the robot reaches the goal region

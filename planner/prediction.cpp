@@ -26,4 +26,13 @@ Pose Prediction::at(double t) const {
   return {x0_, y0_, th0_};
 }
 
+std::vector<Vec2> predicted_centres(const Prediction& p, double t, double horizon, double step) {
+  std::vector<Vec2> pts;
+  for (double dt = 0.0; dt <= horizon + 1e-9; dt += step) {
+    const Pose q = p.at(t + dt);
+    pts.emplace_back(q.x, q.y);
+  }
+  return pts;
+}
+
 }  // namespace ramp::planner

@@ -5,6 +5,8 @@
 //   global rotation |v| >= v_eps, |w| >= w_eps   arc of radius v / w
 //   standing        |v| <  v_eps                 the position stays (self-rotation keeps it)
 
+#include <vector>
+
 #include "planner/types.hpp"
 
 namespace ramp::planner {
@@ -34,5 +36,8 @@ class Prediction {
   Motion motion_{Motion::standing};
   double t0_{0.0}, x0_{0.0}, y0_{0.0}, th0_{0.0}, v_{0.0}, w_{0.0}, horizon_{0.0};
 };
+
+/// Predicted centres from t to t + horizon every `step` [s], for drawing.
+std::vector<Vec2> predicted_centres(const Prediction& p, double t, double horizon, double step);
 
 }  // namespace ramp::planner

@@ -656,14 +656,8 @@ void RampPlanner::snapshot(Snapshot& out) const {
     view(m.exec, out.executing);
     out.executing.id = m.exec_id;
   }
-  for (const PredictedObstacle& o : m.obstacles) {
-    std::vector<Vec2> pts;
-    for (double dt = 0.0; dt <= m.params.prediction.horizon + 1e-9; dt += 0.2) {
-      const Pose p = o.prediction.at(out.t + dt);
-      pts.emplace_back(p.x, p.y);
-    }
-    out.predictions.push_back(std::move(pts));
-  }
+  for (const PredictedObstacle& o : m.obstacles)
+    out.predictions.push_back(predicted_centres(o.prediction, out.t, m.params.prediction.horizon, 0.2));
 }
 
 }  // namespace ramp::planner

@@ -140,3 +140,27 @@ TEST_CASE("replacement: never the best or the kept one, infeasible only for infe
   CHECK(hits[3] > 800);
   CHECK(replacement_index(pop, worse, 0, -1, rng) == -1);  // not fitter than the least fit
 }
+
+TEST_CASE("samples checked directly, or against a table of predicted poses, find what the trajectory's check finds", "[collision]") {
+  const Trajectory tr = straight_line(10.0);
+  const Footprint robot = circle_robot();
+  CollisionQuery q;
+  q.robot = &robot;
+  q.margin_growth = 0.05;
+  const std::vector<PredictedObstacle> obs{obstacle(2.0, 0.0, 0.0, 0.0), obstacle(3.0, 1.0, 0.2, -kPi / 2)};
+  std::vector<double> times;
+  for (const TrajectoryState& s : tr.samples()) times.push_back(s.t);
+  PredictedPoses table;
+  table.fill(obs, times);
+  REQUIRE(table.times() == times.size());
+  CHECK(table.at(30, 1).y == obs[1].prediction.at(3.0).y);
+  for (const double t_b : {3.0, 5.0, 9.0}) {
+    const CollisionResult a = check_collisions(tr, 0.0, t_b, t_b, obs, q);
+    const CollisionResult b = check_collisions(tr.samples_between(0.0, t_b), t_b, t_b, obs, q);
+    const CollisionResult c = check_collisions(tr.samples_between(0.0, t_b), table, t_b, t_b, obs, q);
+    CHECK(a.time == b.time);
+    CHECK(a.clearance == b.clearance);
+    CHECK(a.time == c.time);
+    CHECK(a.clearance == c.clearance);
+  }
+}
