@@ -9,8 +9,10 @@
 #include <string>
 
 #include "planner/cost_terms.hpp"
+#include "planner/dwa/dwa_params.hpp"
 #include "planner/goal_controller.hpp"
 #include "planner/genetic_operators.hpp"
+#include "planner/param_info.hpp"
 #include "planner/prediction.hpp"
 #include "planner/tracking_controller.hpp"
 #include "planner/trajectory_builder.hpp"
@@ -66,15 +68,7 @@ struct PlannerParams {
   TrajectoryParams trajectory;
   TrackingParams tracking;
   DirectParams direct;
-};
-
-/// How a parameter may be documented and checked.
-struct ParamInfo {
-  const char* key;   ///< flat key under `planner:`
-  const char* unit;  ///< e.g. "s", "m/s", "" for counts
-  const char* doc;   ///< one line
-  double min;        ///< smallest allowed value (inclusive)
-  double max;        ///< largest allowed value (inclusive)
+  DwaParams dwa;  ///< the `dwa` planner's block, `planner: {dwa: {...}}`
 };
 
 /// Calls f(info, field) for every parameter kept flat under `planner:` (RAMP-H's, and the

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "planner/direct/direct_planner.hpp"
+#include "planner/dwa/dwa_planner.hpp"
 #include "planner/ramp/ramp_planner.hpp"
 
 namespace ramp::planner {
@@ -34,6 +35,11 @@ const std::vector<PlannerEntry>& planner_registry() {
     e.push_back({"direct", "drive straight at the goal with no avoidance: a reference, not a planner",
                  [](const PlannerSetup& s) -> std::unique_ptr<Planner> {
                    return std::make_unique<DirectPlanner>(s.params.direct, s.robot, s.task);
+                 },
+                 "", false});
+    e.push_back({"dwa", "the dynamic window approach (Fox, Burgard and Thrun 1997) with an NF1 path around standing obstacles",
+                 [](const PlannerSetup& s) -> std::unique_ptr<Planner> {
+                   return std::make_unique<DwaPlanner>(s.params, s.robot, s.task);
                  },
                  "", false});
     return e;
