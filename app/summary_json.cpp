@@ -1,5 +1,7 @@
 #include "app/summary_json.hpp"
 
+#include <cmath>
+
 namespace ramp::app {
 
 Json moments_json(const sim::Moments& m, bool full) {
@@ -34,7 +36,23 @@ Json summary_to_json(const sim::RunSummary& s) {
   o["seed"] = s.seed;
   o["mode"] = s.mode;
   o["outcome"] = s.outcome;
-  if (!s.fault.empty()) o["fault"] = s.fault;
+  o["fault"] = s.fault.empty() ? Json(nullptr) : Json(s.fault);
+  o["failure_cause"] = s.failure_cause.empty() ? Json(nullptr) : Json(s.failure_cause);
+  o["goal_error"] = s.goal_error;
+  {
+    const sim::FirstContact& c = s.first_contact;
+    const auto num = [&](double v) { return c.happened && std::isfinite(v) ? Json(v) : Json(nullptr); };
+    o["first_contact"] = {{"t", num(c.t)},
+                          {"with", c.happened ? Json(c.with) : Json(nullptr)},
+                          {"robot_v", num(c.robot_v)},
+                          {"robot_w", num(c.robot_w)},
+                          {"obstacle_v", num(c.obstacle_v)},
+                          {"obstacle_w", num(c.obstacle_w)},
+                          {"activity", c.happened ? Json(c.activity) : Json(nullptr)},
+                          {"judged_clear", c.happened ? Json(c.judged_clear) : Json(nullptr)},
+                          {"prediction_error", num(c.prediction_error)},
+                          {"prediction_age", num(c.prediction_age)}};
+  }
   o["time_to_goal"] = s.time_to_goal ? Json(*s.time_to_goal) : Json(nullptr);
   o["path_length"] = s.path_length;
   o["collisions"] = s.collisions;
@@ -45,6 +63,12 @@ Json summary_to_json(const sim::RunSummary& s) {
   o["sensing_cycles"] = s.sensing_cycles;
   o["trajectory_switches"] = s.trajectory_switches;
   o["rotations_in_place"] = s.rotations_in_place;
+  o["rotations_after_start"] = s.rotations_after_start;
+  o["time_split"] = {{"driving", s.time_driving},
+                     {"slowed_for_curves", s.time_curving},
+                     {"turning_in_place", s.time_turning},
+                     {"paused", s.imminent_collision_time},
+                     {"standing", s.time_standing}};
   o["imminent_collision_time"] = s.imminent_collision_time;
   o["planning_cycle_ms"] = moments_json(s.planning_cycle_ms, true);
   o["control_cycle_s"] = moments_json(s.control_cycle_s, false);

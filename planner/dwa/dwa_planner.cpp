@@ -41,6 +41,7 @@ DwaPlanner::DwaPlanner(const PlannerParams& params, const RobotModel& robot, con
   query_.exact = collision_.exact_footprints;
   query_.goal = task_.goal;
   query_.goal_radius = task_.goal_tolerance;
+  query_.clearance_cap = p_.dist_cap;  // dist scores clearances above it as it: the broad phase may skip them
   // As RAMP-H: the centre stays a footprint's radius, the safety margin and the edge clearance
   // inside the free space around the region (inside walls, that far from them).
   const double m =
@@ -176,6 +177,7 @@ void DwaPlanner::choose(double t) {
       WindowCandidate& k = grid_[static_cast<std::size_t>(i) * nw_ + j];
       k.c = {sample(window_.v_lo, window_.v_hi, i, nv_), sample(window_.w_lo, window_.w_hi, j, nw_)};
       const CollisionResult r = check(t, k.c);
+      k.clear = std::isinf(r.time);
       // Time left to brake in: to the last sample before the first collision (+inf: none on
       // the arc), less the period the robot drives at c before it can brake.
       const double braking = std::max(0.0, r.time - t - p_.rollout_dt - period);
@@ -193,6 +195,7 @@ void DwaPlanner::choose(double t) {
                        scratch_);
   if (best_ >= 0) {
     chosen_ = grid_[static_cast<std::size_t>(best_)].c;
+    chosen_clear_ = grid_[static_cast<std::size_t>(best_)].clear;
     return;
   }
   // Nothing admissible: turn in place toward the target if the window allows it and that is
@@ -200,11 +203,29 @@ void DwaPlanner::choose(double t) {
   ++fallback_cycles_;
   const Twist brake{std::clamp(0.0, window_.v_lo, window_.v_hi), std::clamp(0.0, window_.w_lo, window_.w_hi)};
   chosen_ = brake;
+  chosen_clear_ = false;
   const double err = wrap_angle(std::atan2(target_.y() - here.y(), target_.x() - here.x()) - odom_.pose.theta);
   if (brake.v == 0.0 && std::abs(err) > kMinTurnError) {
     const Twist turn{0.0, std::clamp(std::copysign(lim.w, err), window_.w_lo, window_.w_hi)};
-    if (turn.w != 0.0 && std::isinf(check(t, turn).time)) chosen_ = turn;
+    if (turn.w != 0.0 && std::isinf(check(t, turn).time)) {
+      chosen_ = turn;
+      chosen_clear_ = true;
+    }
   }
+}
+
+ActivityReport DwaPlanner::activity(double /*t*/) const {
+  ActivityReport r;
+  if (at_goal_) {
+    r.activity = Activity::at_goal;
+    return r;
+  }
+  if (t_choice_ < 0.0) return r;
+  r.judged_clear = chosen_clear_;
+  if (chosen_.v == 0.0 && chosen_.w != 0.0) r.activity = Activity::turning;
+  else if (best_ < 0) r.activity = Activity::paused;
+  else r.activity = Activity::following;
+  return r;
 }
 
 void DwaPlanner::view(const Twist& c, std::uint64_t id, TrajectoryView& out) const {

@@ -46,6 +46,9 @@ class DwaPlanner final : public Planner {
   const PlannerStats& stats() const override { return stats_; }
   void snapshot(Snapshot& out) const override;
   void report(std::vector<ReportField>& out) const override;
+  /// following its choice, turning (in place), paused (braking with nothing admissible) or at
+  /// the goal; judged clear when no collision was predicted on the chosen rollout.
+  ActivityReport activity(double t) const override;
 
   /// The velocity chosen by the latest planning cycle.
   Twist chosen() const { return chosen_; }
@@ -98,6 +101,7 @@ class DwaPlanner final : public Planner {
   Vec2 target_{0.0, 0.0};
   int nv_{0}, nw_{0};
   int best_{-1};              ///< index into grid_, -1 when the fallback chose
+  bool chosen_clear_{false};  ///< no collision predicted on the chosen rollout
   std::vector<WindowCandidate> grid_;
   std::vector<double> scratch_;
   std::vector<TrajectoryState> rollout_;

@@ -16,6 +16,7 @@ namespace ramp::planner {
 struct WindowCandidate {
   Twist c;
   bool admissible{false};
+  bool clear{false};     ///< no collision predicted on its rollout over the horizon
   double heading{0.0};   ///< 1 - |angle to the target| / pi at the predicted pose, in [0, 1]
   double dist{0.0};      ///< clearance to the closest obstacle on the arc, capped [m], >= 0
   double velocity{0.0};  ///< forward speed as a fraction of the range, in [0, 1]
