@@ -6,7 +6,8 @@
 //                            on arcs (S-like legs), every tenth standing (the navigation
 //                            function around them is built once, in the first cycle)
 // The robot moves on by the command between cycles (20 Hz), so each cycle searches a new window.
-// Counters: p50_us, p99_us and max_us of the plan() calls, and the pairs rolled out per cycle.
+// Counters: p50_us, p99_us and max_us of the plan() calls (wall clock: on a loaded machine the
+// 99th percentile is mostly preemption), and the most pairs rolled out in a cycle.
 
 #include <benchmark/benchmark.h>
 
@@ -94,10 +95,12 @@ void BM_DwaPlanningCycle(benchmark::State& st) {
   std::vector<double> us;
   BodyState robot = s.robot;
   double t = 0.0;
+  std::size_t pairs = 0;
   for (auto _ : st) {
     const auto c0 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(p->plan(t, robot));
     us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count());
+    pairs = std::max(pairs, p->candidates().size());
     // on to the next cycle: 0.05 s at the command; back to the start every 4 s (the predictions
     // stay those of t = 0)
     const Twist c = p->command(t, robot);
@@ -116,7 +119,7 @@ void BM_DwaPlanningCycle(benchmark::State& st) {
   st.counters["p50_us"] = us[us.size() / 2];
   st.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
   st.counters["max_us"] = us.back();
-  st.counters["pairs"] = static_cast<double>(p->candidates().size());
+  st.counters["pairs"] = static_cast<double>(pairs);
 }
 
 }  // namespace
