@@ -20,7 +20,7 @@
 #include "planner/dwa/arc_rollout.hpp"
 #include "planner/dwa/dwa_planner.hpp"
 #include "sim/planner_setup.hpp"
-#include "sim/scenario_loader.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 
 using namespace ramp;
 using namespace ramp::planner;
