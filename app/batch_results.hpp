@@ -52,7 +52,8 @@ std::string runs_csv(const std::vector<RunRecord>& records);
 void sort_records(std::vector<RunRecord>& records);
 
 /// Write runs.csv, runs.jsonl, paths.jsonl, summary.json and tables.md into `dir` (made if
-/// missing), each file atomically. Throws std::runtime_error naming a file it cannot write.
+/// missing), each file atomically; with the mode `oracle`, every other run's row gains the
+/// oracle's figures on its seed first (app/oracle_fields.hpp). Throws std::runtime_error naming a file it cannot write.
 void write_results(const std::string& dir, const BatchInfo& info, const std::vector<RunRecord>& records);
 
 /// Read a folder written by write_results. On failure returns false and says why.

@@ -96,6 +96,7 @@ const std::vector<Metric>& batch_metrics() {
       {"planning_cycle_ms.mean", "mean planning-cycle compute time of a run", "ms", 4},
       {"planning_cycle_ms.p99", "99th percentile planning-cycle compute time of a run", "ms", 4},
       {"wall_time", "wall time of a run", "s", 3},
+      {"time_ratio_to_oracle", "time to goal / the oracle's on the same seed", "", 3},
   };
   return m;
 }
@@ -206,6 +207,8 @@ std::vector<GroupStats> group_stats(const BatchInfo& info, const std::vector<Run
         auto it = std::find_if(g.causes.begin(), g.causes.end(), [&](const auto& x) { return x.first == cause; });
         if (it == g.causes.end()) g.causes.emplace_back(cause, 1);
         else ++it->second;
+        const Json& avoidable = field(r.row, "collision_avoidable");
+        if (avoidable.is_boolean()) ++(avoidable.get<bool>() ? g.avoidable_collisions : g.unshown_collisions);
       }
       g.planning_runs = p50.size();
       g.planning_p50 = sim::moments(p50).p50;
@@ -231,6 +234,8 @@ Json to_json(const GroupStats& g) {
     ci[key] = {p.ci_lo, p.ci_hi};
   }
   j["rates_ci95"] = std::move(ci);
+  if (g.avoidable_collisions + g.unshown_collisions > 0)
+    j["collisions_vs_oracle"] = {{"avoidable", g.avoidable_collisions}, {"not_shown_avoidable", g.unshown_collisions}};
   j["failure_causes"] = Json::object();
   for (const auto& [cause, n] : g.causes)
     if (n > 0) j["failure_causes"][cause] = n;

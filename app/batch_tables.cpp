@@ -188,6 +188,15 @@ void comparison(std::ostringstream& md, const std::vector<const GroupStats*>& gs
            std::to_string(g.count("hung")) + ", " + std::to_string(g.count("crashed"));
   });
   metric_line("time_to_goal");
+  const bool with_oracle = std::any_of(gs.begin(), gs.end(), [](const GroupStats* g) { return g->mode == "oracle"; });
+  if (with_oracle) {
+    metric_line("time_ratio_to_oracle");
+    line("collisions: avoidable (the oracle found a way on that seed); not shown avoidable",
+         [](const GroupStats& g) -> std::string {
+           if (g.mode == "oracle") return kNone;
+           return std::to_string(g.avoidable_collisions) + "; " + std::to_string(g.unshown_collisions);
+         });
+  }
   if (!gs.empty()) {
     const GroupStats& ref = *gs.front();
     line("time to goal minus " + ref.mode + "'s, paired by seed", [&](const GroupStats& g) -> std::string {

@@ -14,6 +14,7 @@
 #include "app/planner_modes.hpp"
 #include "app/summary_json.hpp"
 #include "app/trace_csv.hpp"
+#include "planner/registry.hpp"
 #include "render/output_file.hpp"
 #include "render/plugin.hpp"
 #include "render/video.hpp"
@@ -198,8 +199,9 @@ void add_run_command(CLI::App& app, Action& action) {
   cmd->add_option("SCENARIO", a->scenario, "scenario file");
   cmd->add_option("--seed", a->seed, "override the scenario's seed")->check(CLI::NonNegativeNumber);
   cmd->add_option("--mode", a->mode,
-                  "override planner.mode: a registered planner; with --video, a comma list (e.g. hybrid,dwa) runs "
-                  "those planners on the same seed and renders them side by side");
+                  "override planner.mode: " + planner::planner_names() +
+                      "; with --video, a comma list (e.g. hybrid,dwa) runs those planners on the same seed and renders "
+                      "them side by side");
   cmd->add_option("--set", a->sets, "KEY=VALUE: override a scenario value by its dotted path (repeatable)")
       ->allow_extra_args(false);  // one value each: a scenario after it stays a scenario
   cmd->add_option("--out", a->out,

@@ -12,6 +12,7 @@
 #include "planner/dwa/dwa_params.hpp"
 #include "planner/goal_controller.hpp"
 #include "planner/genetic_operators.hpp"
+#include "planner/oracle/oracle_params.hpp"
 #include "planner/param_info.hpp"
 #include "planner/prediction.hpp"
 #include "planner/tracking_controller.hpp"
@@ -68,6 +69,7 @@ struct PlannerParams {
   TrajectoryParams trajectory;
   TrackingParams tracking;
   DirectParams direct;
+  OracleParams oracle;  ///< the `oracle:` block
   DwaParams dwa;  ///< the `dwa` planner's block, `planner: {dwa: {...}}`
 };
 

@@ -4,6 +4,7 @@
 
 #include "planner/direct/direct_planner.hpp"
 #include "planner/dwa/dwa_planner.hpp"
+#include "planner/oracle/oracle_planner.hpp"
 #include "planner/ramp/ramp_planner.hpp"
 
 namespace ramp::planner {
@@ -49,6 +50,14 @@ const std::vector<PlannerEntry>& planner_registry() {
                    return std::make_unique<DirectPlanner>(s.params.direct, s.robot, s.task);
                  },
                  "", false});
+    e.push_back({"oracle",
+                 "the clairvoyant bound: the minimum-time collision-free motion against the obstacles' exact future "
+                 "(simulator only)",
+                 [](const PlannerSetup& s) -> std::unique_ptr<Planner> {
+                   if (!s.future) throw std::invalid_argument("planner 'oracle' needs the obstacles' future");
+                   return std::make_unique<OraclePlanner>(s.params, s.robot, s.task, s.future);
+                 },
+                 "", true});
     e.push_back({"dwa", "the dynamic window approach (Fox, Burgard and Thrun 1997) with an NF1 path around standing obstacles",
                  [](const PlannerSetup& s) -> std::unique_ptr<Planner> {
                    return std::make_unique<DwaPlanner>(s.params, s.robot, s.task);

@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -72,4 +74,36 @@ TEST_CASE("dwa runs are deterministic per seed", "[dwa][e2e]") {
   CHECK(sa["trace_hash"] == sb["trace_hash"]);
   CHECK(sa["planning_cycles"] == sb["planning_cycles"]);
   CHECK(sa["dwa_fallback_cycles"] == sb["dwa_fallback_cycles"]);
+}
+
+TEST_CASE("dwa's block: planner.dwa keys change the run, bad ones are refused where they are", "[dwa][e2e]") {
+  TempDir d;
+  const std::string run = "run scenarios/paper-one-dynamic.yaml --seed 2 --mode dwa --quiet --out ";
+  const Result a = run_ramp(run + (d / "a"));
+  const Result b = run_ramp(run + (d / "b") + " --set planner.dwa.velocity_weight=1");
+  INFO(a.err << b.err);
+  REQUIRE(a.code == 0);
+  REQUIRE(b.code == 0);
+  const auto sa = nlohmann::json::parse(read_text(d / "a/summary.json"));
+  const auto sb = nlohmann::json::parse(read_text(d / "b/summary.json"));
+  CHECK(sa["trace_hash"] != sb["trace_hash"]);
+  CHECK(sb["time_to_goal"].get<double>() < sa["time_to_goal"].get<double>());  // faster with more weight on speed
+
+  const Result range = run_ramp(run + (d / "c") + " --set planner.dwa.horizon=0");
+  CHECK(range.code == 2);
+  CHECK(range.err.find("planner.dwa.horizon") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(d / "c"));
+
+  // another planner's key in the dwa block, at its line and column
+  {
+    std::ofstream f(d / "t.yaml");
+    f << "name: t\nworld: {size: [3.5, 3.5]}\nrobot: {start: [0, 0, 0], goal: [3, 3]}\n"
+         "planner: {mode: dwa, dwa: {max_expansions: 10}}\n";
+  }
+  const Result other = run_ramp("run " + (d / "t.yaml") + " --quiet --out " + (d / "e"));
+  INFO(other.err);
+  CHECK(other.code == 2);
+  CHECK(other.err.find("t.yaml:4:28:") != std::string::npos);
+  CHECK(other.err.find("max_expansions") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(d / "e"));
 }

@@ -1,7 +1,8 @@
 #pragma once
-// The `planner:` section's table: the mode and every key of planner::for_each_param.
-// A planner's own block of keys would be one more row here: f(Key("dwa", ...), p.dwa) with a
-// Table<DwaParams> of its own; the loader, the docs, --set and the JSON Schema follow.
+// The `planner:` section's table: the mode, every flat key of planner::for_each_param (RAMP-H's
+// and the shared ones), and a block per planner with parameters of its own (`oracle:`, `dwa:`, ...),
+// each read through that planner's for_each_param overload. A new block is a Table<> below
+// and one row in Table<PlannerParams>; the loader, the docs, --set and the JSON Schema follow.
 
 #include <string>
 
@@ -30,6 +31,29 @@ inline std::string planner_modes_doc() {
   return doc;
 }
 
+/// The keys of a planner's block, from its for_each_param(P&, F&&) overload.
+template <class P>
+struct ParamBlock {
+  template <class F>
+  static void keys(P& p, F&& f) {
+    planner::for_each_param(p, [&](const planner::ParamInfo& info, auto& field) {
+      f(Key(info.key, info.unit, info.doc).between(info.min, info.max), field);
+    });
+  }
+};
+
+template <>
+struct Table<planner::OracleParams> : ParamBlock<planner::OracleParams> {
+  static constexpr const char* name = "oracle";
+  static constexpr const char* what = "a map of the oracle's settings";
+};
+
+template <>
+struct Table<planner::DwaParams> : ParamBlock<planner::DwaParams> {
+  static constexpr const char* name = "dwa";
+  static constexpr const char* what = "a map of the dynamic window approach's settings";
+};
+
 template <>
 struct Table<planner::PlannerParams> {
   static constexpr const char* name = "planner";
@@ -41,6 +65,8 @@ struct Table<planner::PlannerParams> {
     planner::for_each_param(p, [&](const planner::ParamInfo& info, auto& field) {
       f(Key(info.key, info.unit, info.doc).between(info.min, info.max), field);
     });
+    f(Key("oracle", "", "settings of the `oracle` planner's search").documented_inline(), p.oracle);
+    f(Key("dwa", "", "settings of the `dwa` planner (window, rollouts, objective)").documented_inline(), p.dwa);
   }
 };
 
