@@ -26,21 +26,21 @@ void bound(const TrajectoryState* first, const TrajectoryState* last, Vec2& cent
   radius = 0.5 * std::hypot(x1 - x0, y1 - y0);
 }
 
-}  // namespace
-
-CollisionResult check_collisions(const Trajectory& traj, double t_a, double t_b, double t_b_standing,
-                                 const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q) {
+/// The check over samples, with obstacle i's pose at the k-th sample from pose_of(k, i, o, t).
+template <class PoseOf>
+CollisionResult check_samples(SampleRange samples, double t_b, double t_b_standing,
+                              const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q,
+                              PoseOf pose_of) {
   CollisionResult r;
   t_b_standing = std::max(t_b, t_b_standing);
   const bool bounded = std::isfinite(q.lo.x()) || std::isfinite(q.lo.y()) || std::isfinite(q.hi.x()) ||
                        std::isfinite(q.hi.y());
-  if ((obstacles.empty() && !bounded) || !(t_b >= t_a)) return r;
+  if (obstacles.empty() && !bounded) return r;
   const double goal_r2 = q.goal_radius * q.goal_radius;
   const double cap = std::max(0.0, q.clearance_cap);
   bool first = true;
   double allowed_out = 0.0;
-  const SampleRange samples = traj.samples_between(t_a, t_b_standing);
-  std::vector<const PredictedObstacle*> near;  // the obstacles that may come within the cap in a chunk
+  std::vector<std::size_t> near;  // the obstacles that may come within the cap in a chunk
   near.reserve(obstacles.size());
   for (const TrajectoryState* chunk = samples.begin(); chunk < samples.end(); chunk += kChunk) {
     const TrajectoryState* chunk_end = std::min(chunk + kChunk, samples.end());
@@ -49,7 +49,8 @@ CollisionResult check_collisions(const Trajectory& traj, double t_a, double t_b,
     bound(chunk, chunk_end, rc, rr);
     const double t0 = chunk->t, t1 = (chunk_end - 1)->t;
     near.clear();
-    for (const PredictedObstacle& o : obstacles) {
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const PredictedObstacle& o = obstacles[i];
       const bool standing = o.prediction.motion() == Prediction::Motion::standing;
       const double until = standing ? t_b_standing : std::min(t_b, o.prediction.until());
       if (t0 > until) continue;
@@ -61,7 +62,7 @@ CollisionResult check_collisions(const Trajectory& traj, double t_a, double t_b,
       const double margin = q.margin + q.margin_growth * std::max(0.0, t1 - o.prediction.sensed_at());
       const double lower = std::hypot(rc.x() - om.x, rc.y() - om.y) - rr - or_ - q.robot->radius - o.footprint.radius -
                            margin;
-      if (lower <= cap) near.push_back(&o);
+      if (lower <= cap) near.push_back(i);
     }
     for (const TrajectoryState* it = chunk; it < chunk_end; ++it) {
       const TrajectoryState& s = *it;
@@ -78,11 +79,12 @@ CollisionResult check_collisions(const Trajectory& traj, double t_a, double t_b,
         first = false;
       }
       const Pose robot{s.x, s.y, s.theta};
-      for (const PredictedObstacle* op : near) {
-        const PredictedObstacle& o = *op;
+      const std::size_t k = static_cast<std::size_t>(it - samples.begin());
+      for (const std::size_t i : near) {
+        const PredictedObstacle& o = obstacles[i];
         const bool standing = o.prediction.motion() == Prediction::Motion::standing;
         if (standing ? s.t > t_b_standing : (s.t > t_b || s.t > o.prediction.until())) continue;
-        const Pose ob = o.prediction.at(s.t);
+        const Pose ob = pose_of(k, i, o, s.t);
         // The margin grows with the look-ahead up to t_b (an obstacle's motion may change, a
         // standing one may start); a standing obstacle checked beyond t_b keeps the base margin.
         const double ahead = standing && s.t > t_b ? 0.0 : s.t - o.prediction.sensed_at();
@@ -97,6 +99,37 @@ CollisionResult check_collisions(const Trajectory& traj, double t_a, double t_b,
     }
   }
   return r;
+}
+
+}  // namespace
+
+CollisionResult check_collisions(const Trajectory& traj, double t_a, double t_b, double t_b_standing,
+                                 const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q) {
+  if (!(t_b >= t_a)) return CollisionResult{};
+  t_b_standing = std::max(t_b, t_b_standing);
+  return check_collisions(traj.samples_between(t_a, t_b_standing), t_b, t_b_standing, obstacles, q);
+}
+
+CollisionResult check_collisions(SampleRange samples, double t_b, double t_b_standing,
+                                 const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q) {
+  return check_samples(samples, t_b, t_b_standing, obstacles, q,
+                       [](std::size_t, std::size_t, const PredictedObstacle& o, double t) { return o.prediction.at(t); });
+}
+
+void PredictedPoses::fill(const std::vector<PredictedObstacle>& obstacles, const std::vector<double>& times) {
+  n_ = obstacles.size();
+  poses_.clear();
+  for (const double t : times)
+    for (const PredictedObstacle& o : obstacles) poses_.push_back(o.prediction.at(t));
+}
+
+CollisionResult check_collisions(SampleRange samples, const PredictedPoses& poses, double t_b, double t_b_standing,
+                                 const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q) {
+  const std::size_t known = poses.times();
+  return check_samples(samples, t_b, t_b_standing, obstacles, q,
+                       [&](std::size_t k, std::size_t i, const PredictedObstacle& o, double t) {
+                         return k < known ? poses.at(k, i) : o.prediction.at(t);
+                       });
 }
 
 double first_collision(const Trajectory& traj, double t_a, double t_b, const std::vector<PredictedObstacle>& obstacles,

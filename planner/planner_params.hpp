@@ -9,6 +9,7 @@
 #include <string>
 
 #include "planner/cost_terms.hpp"
+#include "planner/dwa/dwa_params.hpp"
 #include "planner/goal_controller.hpp"
 #include "planner/genetic_operators.hpp"
 #include "planner/ompl/ompl_params.hpp"
@@ -39,7 +40,7 @@ struct ControlParams {
 /// Collision checking of trajectories against predicted obstacles (Sec. III-C).
 struct CollisionParams {
   double safety_margin{0.02};  ///< extra distance that still counts as a collision [m]
-  double margin_growth{0.05};  ///< margin added per second of prediction (obstacles' uncertainty) [m/s]
+  double margin_growth{0.1};   ///< margin added per second of prediction (obstacles' uncertainty) [m/s]
   bool exact_footprints{false};  ///< true: exact polygons; false: circles of the circumradius
   double min_horizon{3.0};     ///< check at least this far ahead, beyond the non-holonomic portion [s]
   double edge_clearance{0.05};  ///< room for tracking error kept from walls and the world's edge [m]
@@ -63,10 +64,9 @@ struct AdjustParams {
 
 struct PlannerParams {
   std::string mode{"hybrid"};  ///< a registered planner's name (planner/registry.hpp)
-  /// Named settings applied under the keys given (planner/profile.hpp): `tuned` (these defaults)
-  /// or `paper`.
-  std::string profile{"tuned"};
-  int population{32};       ///< trajectories kept in the population
+  /// Named settings (planner/profile.hpp): `paper` (these defaults) or `tuned`.
+  std::string profile{"paper"};
+  int population{3};        ///< trajectories kept in the population
   CycleParams cycles;
   ControlParams control;
   CollisionParams collision;
@@ -80,6 +80,7 @@ struct PlannerParams {
   DirectParams direct;
   OmplParams ompl;  ///< the `ompl` planner's block, `planner: {ompl: {...}}`
   OracleParams oracle;  ///< the `oracle:` block
+  DwaParams dwa;  ///< the `dwa` planner's block, `planner: {dwa: {...}}`
 };
 
 /// Calls f(info, field) for every parameter kept flat under `planner:` (RAMP-H's, and the

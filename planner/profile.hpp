@@ -1,9 +1,10 @@
 #pragma once
 // Named sets of RAMP-H's settings, chosen by `planner.profile`. The defaults of
-// planner_params.hpp are the `tuned` profile; `paper` keeps the paper's (Sec. IV: a
-// population of 3, 3 children a planning cycle) and what this project did before tuning (a
-// switch onto a trajectory that stops at its first knot, resuming onto any trajectory clear
-// within the horizon). Keys set explicitly in a scenario or by --set win over a profile.
+// planner_params.hpp are the `paper` profile: the paper's Sec. IV population of 3, 3 children
+// a planning cycle (SCENARIO_FORMAT.md's defaults, which a scenario file keeps meaning); `tuned`
+// spends the compute the planning cycle leaves (population 32, 40 children a cycle) with a
+// smaller margin growth. A profile sets its keys unless a key is given later than the profile
+// (in the file beside a profile in the file, or by a --set after the profile's --set).
 
 #include <string>
 #include <utility>
@@ -17,13 +18,12 @@ struct Profile {
   std::vector<std::pair<const char*, double>> values;  ///< flat keys of for_each_param and their values
 };
 
-/// Every profile, the default (`tuned`) first.
+/// Every profile, the default (`paper`) first.
 inline const std::vector<Profile>& profiles() {
   static const std::vector<Profile> p{
-      {"tuned", "the defaults: the search sized to a planning-cycle p99 of at most 1 ms on 2 cores", {}},
-      {"paper", "the paper's settings (population 3, 3 children a cycle) as this project first reproduced them",
-       {{"population", 3}, {"children_per_cycle", 3}, {"margin_growth", 0.1}, {"knot_stops", 1},
-        {"resume_feasible_only", 0}}},
+      {"paper", "the defaults: the paper's population of 3 and 3 children a planning cycle", {}},
+      {"tuned", "the search sized to the planning cycle's compute (p99 about 1 ms on 2 cores)",
+       {{"population", 32}, {"children_per_cycle", 40}, {"margin_growth", 0.05}}},
   };
   return p;
 }

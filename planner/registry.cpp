@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "planner/direct/direct_planner.hpp"
+#include "planner/dwa/dwa_planner.hpp"
 #include "planner/oracle/oracle_planner.hpp"
 #include "planner/ramp/ramp_planner.hpp"
 #ifdef RAMP_HAVE_OMPL  // the build has OMPL and the target ramp_planner_ompl (CMakeLists.txt)
@@ -74,6 +75,11 @@ const std::vector<PlannerEntry>& planner_registry() {
                    return std::make_unique<OraclePlanner>(s.params, s.robot, s.task, s.future);
                  },
                  "", true});
+    e.push_back({"dwa", "the dynamic window approach (Fox, Burgard and Thrun 1997) with an NF1 path around standing obstacles",
+                 [](const PlannerSetup& s) -> std::unique_ptr<Planner> {
+                   return std::make_unique<DwaPlanner>(s.params, s.robot, s.task);
+                 },
+                 "", false});
     return e;
   }();
   return entries;

@@ -5,9 +5,9 @@
 # (scripts/setup.sh). Run from anywhere:
 #   scripts/reproduce_paper.sh
 #   RAMP=build-batch/ramp RUNS=200 JOBS=2 scripts/reproduce_paper.sh
-# RAMP-H runs with the paper's settings (planner.profile paper: a population of 3); the
-# planners compared on the same seeds with the defaults (profile tuned) and the clairvoyant
-# bound (results/compare/):
+# RAMP-H runs with the paper's settings (planner.profile paper, the defaults: a population of
+# 3); the planners compared on the same seeds, RAMP-H with the profile tuned, with the
+# clairvoyant bound (results/compare/):
 #   PROFILE=tuned MODES=hybrid,holonomic,dwa,ompl,oracle OUT=results/compare scripts/reproduce_paper.sh
 # RAMP_COMMIT names the commit the binary was built from (default: this tree's, with -dirty
 # if it has uncommitted changes).

@@ -117,7 +117,9 @@ TEST_CASE("a batch runs every scenario x mode x seed, in order, as `ramp run` wo
   const Csv csv = read_csv(d / "b/runs.csv");
   REQUIRE(csv.rows.size() == 2u * 2u * 4u);
   CHECK(csv.header.front() == "scenario");
-  CHECK(csv.header.back() == "failure");
+  // the fixed header ends with `failure`; RAMP-H's own figure (children_made) follows it
+  CHECK(csv.header.back() == "children_made");
+  CHECK(csv.header[csv.header.size() - 2] == "failure");
   // sorted by scenario (as given), mode (as given), seed
   std::size_t i = 0;
   for (const char* scenario : {"empty", "paper-three-dynamic"})

@@ -42,7 +42,7 @@ TEST_CASE("a time budget buys more children only where a clock is given", "[plan
   double now = 0.0;
   const double timed = children_made(params, [&now] { return now += 1e-5; }, cycles);
   CHECK(timed > 20.0 * cycles);
-  CHECK(timed <= 101.0 * cycles);
+  CHECK(timed <= (100.0 + 4.0 + 1.0) * cycles);  // the budget's readings, and the 4 counted first
   // Never fewer than children_per_cycle attempts: a budget already spent still makes them.
   double frozen = 0.0;
   const double late = children_made(params, [&frozen] { return frozen += 1.0; }, cycles);

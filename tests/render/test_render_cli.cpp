@@ -310,5 +310,5 @@ TEST_CASE("comparison video: a list of modes needs --video, names known planners
   }
   CHECK(read(dir / "log.txt").find("needs --video") == std::string::npos);  // the last: only --video is allowed
   run_ramp(base + " --mode hybrid,nosuch --video " + (dir / "v.mp4"), dir / "log.txt");
-  CHECK(read(dir / "log.txt").find("known: hybrid, holonomic, direct") != std::string::npos);
+  CHECK(read(dir / "log.txt").find("known: hybrid, holonomic, direct, ompl, oracle, dwa") != std::string::npos);
 }

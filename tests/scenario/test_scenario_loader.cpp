@@ -319,7 +319,7 @@ TEST_CASE("unknown keys are named with the keys allowed there", "[scenario][erro
                          "    vmax: 1\n"),
               "t.yaml", 8, 5, "unknown key 'vmax' in robot.limits (allowed: v, w, a, alpha, min_radius)");
   CHECK_ERROR(only_error(kBase + "planner: {populaton: 3}\n"), "t.yaml", 4, 11,
-              "unknown key 'populaton' in planner (did you mean 'population'? allowed: mode, population, sensing_hz");
+              "unknown key 'populaton' in planner (did you mean 'population'? allowed: mode, profile, population, sensing_hz");
   CHECK_ERROR(only_error(kBase + "sim: {hz: 3}\n"), "t.yaml", 4, 7,
               "unknown key 'hz' in sim (allowed: physics_hz, stop_on_collision)");
   CHECK_ERROR(only_error(kBase +
@@ -561,7 +561,7 @@ TEST_CASE("a static obstacle has no script", "[scenario][errors]") {
 
 TEST_CASE("planner: mode and every value within its ParamInfo range", "[scenario][errors]") {
   CHECK_ERROR(only_error(kBase + "planner: {mode: fast}\n"), "t.yaml", 4, 17,
-              "planner.mode: unknown mode 'fast' (one of hybrid, holonomic, direct, ompl, oracle)");
+              "planner.mode: unknown mode 'fast' (one of hybrid, holonomic, direct, ompl, oracle, dwa)");
   CHECK_ERROR(only_error(kBase + "planner: {population: 0}\n"), "t.yaml", 4, 23,
               "planner.population: must be an integer between 1 and 1024, got '0'");
   CHECK_ERROR(only_error(kBase + "planner: {population: 1025}\n"), "t.yaml", 4, 23,

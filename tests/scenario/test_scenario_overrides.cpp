@@ -68,7 +68,7 @@ TEST_CASE("overrides: later overrides win", "[scenario][set]") {
 TEST_CASE("overrides: a path outside the format is an error naming the override", "[scenario][set]") {
   // Columns point at the offending path segment.
   CHECK_ERROR(only_error(kBase, {"planner.populaton=10"}), "--set", 1, 9,
-              "'planner.populaton=10': unknown key 'populaton' in planner (did you mean 'population'? allowed: mode, population, sensing_hz");
+              "'planner.populaton=10': unknown key 'populaton' in planner (did you mean 'population'? allowed: mode, profile, population, sensing_hz");
   CHECK_ERROR(only_error(kBase, {"colour=red"}), "--set", 1, 1,
               "'colour=red': unknown key 'colour' in the top level (allowed: name, description");
   CHECK_ERROR(only_error(kBase, {"robot.limits.vmax=1"}), "--set", 1, 14,

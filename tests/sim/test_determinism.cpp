@@ -35,22 +35,32 @@ TEST_CASE("two runs in one process give equal hashes; another seed of an S-motio
 
 TEST_CASE("golden trace hash of the paper scenario with the RAMP-H planner", "[determinism]") {
   // The planner's golden: update only for a deliberate change of the planner's behaviour.
+  // The defaults (profile paper) are also the runs of results/paper/.
   const auto r = run_scenario(load("paper-three-dynamic.yaml"));
-  CHECK(r.summary.trace_hash == "ed35b888c9c35c26");
+  CHECK(r.summary.trace_hash == "1a19292938e0e0c4");
   const auto h = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=holonomic"}));
+  CHECK(h.summary.trace_hash == "6da0ed9d100b3b98");
+}
+
+TEST_CASE("golden trace hash of the tuned profile", "[determinism]") {
+  const auto r = run_scenario(load("paper-three-dynamic.yaml", {"planner.profile=tuned"}));
+  CHECK(r.summary.trace_hash == "ed35b888c9c35c26");
+  const auto h = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=holonomic", "planner.profile=tuned"}));
   CHECK(h.summary.trace_hash == "483d6696645a04e3");
 }
 
-TEST_CASE("the paper profile plans as RAMP-H did before tuning", "[determinism]") {
-  // planner.profile=paper (a population of 3, ...): the hashes of the runs in results/paper/.
-  const auto r = run_scenario(load("paper-three-dynamic.yaml", {"planner.profile=paper"}));
-  CHECK(r.summary.trace_hash == "1a19292938e0e0c4");
-  const auto h = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=holonomic", "planner.profile=paper"}));
-  CHECK(h.summary.trace_hash == "6da0ed9d100b3b98");
-  SECTION("a key given explicitly wins over the profile") {
-    const auto p = load("paper-three-dynamic.yaml", {"planner.profile=paper", "planner.population=7"});
-    CHECK(p.planner.population == 7);
-    CHECK(p.planner.modify.children_per_cycle == 3);
-    CHECK(load("paper-three-dynamic.yaml").planner.population == 32);
-  }
+TEST_CASE("a profile sets its keys unless a key is given later", "[determinism]") {
+  // paper-three-dynamic.yaml says population: 3; a --set profile comes after the file.
+  const auto tuned = load("paper-three-dynamic.yaml", {"planner.profile=tuned"});
+  CHECK(tuned.planner.population == 32);
+  CHECK(tuned.planner.modify.children_per_cycle == 40);
+  CHECK(tuned.planner.collision.margin_growth == 0.05);
+  const auto later = load("paper-three-dynamic.yaml", {"planner.profile=tuned", "planner.population=7"});
+  CHECK(later.planner.population == 7);
+  CHECK(later.planner.modify.children_per_cycle == 40);
+  const auto earlier = load("paper-three-dynamic.yaml", {"planner.population=7", "planner.profile=tuned"});
+  CHECK(earlier.planner.population == 32);
+  const auto plain = load("paper-three-dynamic.yaml");
+  CHECK(plain.planner.population == 3);
+  CHECK(plain.planner.modify.children_per_cycle == 3);
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The `planner:` section's table: the mode, every flat key of planner::for_each_param (RAMP-H's
-// and the shared ones), and a block per planner with parameters of its own (`oracle:`, ...),
+// and the shared ones), and a block per planner with parameters of its own (`oracle:`, `dwa:`, ...),
 // each read through that planner's for_each_param overload. A new block is a Table<> below
 // and one row in Table<PlannerParams>; the loader, the docs, --set and the JSON Schema follow.
 
@@ -83,6 +83,12 @@ struct Table<planner::OmplParams> : ParamBlock<planner::OmplParams> {
 };
 
 template <>
+struct Table<planner::DwaParams> : ParamBlock<planner::DwaParams> {
+  static constexpr const char* name = "dwa";
+  static constexpr const char* what = "a map of the dynamic window approach's settings";
+};
+
+template <>
 struct Table<planner::PlannerParams> {
   static constexpr const char* name = "planner";
   static constexpr const char* what = "a map of planner settings";
@@ -97,6 +103,7 @@ struct Table<planner::PlannerParams> {
     });
     f(Key("ompl", "", "settings of the `ompl` planner").documented_inline(), p.ompl);
     f(Key("oracle", "", "settings of the `oracle` planner's search").documented_inline(), p.oracle);
+    f(Key("dwa", "", "settings of the `dwa` planner (window, rollouts, objective)").documented_inline(), p.dwa);
   }
 };
 

@@ -29,10 +29,13 @@ std::optional<Scenario> read_scenario(Checker& c, const yaml::Node& root) {
     return true;
   });
   r.after("planner", [&](const Field& f, bool ok) {
-    // A profile sets the keys the block leaves out (--set ones are in the block by now).
-    if (const planner::Profile* profile = ok ? planner::find_profile(s.planner.profile) : nullptr)
+    // A profile sets its keys unless one is given later: in the file beside a profile in the
+    // file, or by a --set after the profile's (a node's source: 0 the file, k the k-th --set).
+    const yaml::Node* given = Checker::get(f, "profile").node;
+    if (const planner::Profile* profile = ok && given ? planner::find_profile(s.planner.profile) : nullptr)
       planner::for_each_param(s.planner, [&](const planner::ParamInfo& info, auto& field) {
-        if (Checker::get(f, info.key).node) return;
+        const yaml::Node* key = Checker::get(f, info.key).node;
+        if (key && key->mark.source >= given->mark.source) return;
         for (const auto& [key, value] : profile->values)
           if (std::string(key) == info.key) field = static_cast<std::decay_t<decltype(field)>>(value);
       });
