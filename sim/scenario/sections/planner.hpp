@@ -14,28 +14,30 @@
 
 namespace ramp::sim::format {
 
+/// Names of a static list's items, each item's name its value (the list outlives the names).
+template <class List, class Name>
+Names<std::string> names_of(const List& items, Name name) {
+  Names<std::string> n;
+  for (const auto& item : items) n.emplace_back(name(item), name(item));
+  return n;
+}
+
 /// Every registered planner's name, also those this build lacks (the docs list them all; the
 /// top level refuses an unavailable one after reading the block).
 inline const Names<std::string>& planner_modes() {
-  static const Names<std::string> names = [] {
-    Names<std::string> n;
-    for (const planner::PlannerEntry& e : planner::planner_registry()) n.emplace_back(e.name.c_str(), e.name);
-    return n;
-  }();
+  static const Names<std::string> names =
+      names_of(planner::planner_registry(), [](const planner::PlannerEntry& e) { return e.name.c_str(); });
   return names;
 }
 
 /// The names of planner/profile.hpp's profiles.
 inline const Names<std::string>& planner_profiles() {
-  static const Names<std::string> names = [] {
-    Names<std::string> n;
-    for (const planner::Profile& p : planner::profiles()) n.emplace_back(p.name, p.name);
-    return n;
-  }();
+  static const Names<std::string> names =
+      names_of(planner::profiles(), [](const planner::Profile& p) { return p.name; });
   return names;
 }
 
-/// "`tuned`: doc; `paper`: doc (population 3, ...)": the profile key's meaning.
+/// "`paper`: doc; `tuned`: doc (population 32, ...)": the profile key's meaning.
 inline std::string planner_profiles_doc() {
   std::string doc = "named settings of RAMP-H under the keys given here or by `--set`: ";
   for (const planner::Profile& p : planner::profiles()) {
