@@ -82,7 +82,7 @@ int check_out(const std::string& out) {
 
 /// Write the outputs and plots; print the closing line. Returns the exit code.
 int finish(const BatchArgs& a, const std::string& out, const BatchInfo& info, const std::vector<RunRecord>& records,
-           double wall_s) {
+           double wall_s, const RunnerStats* stats = nullptr) {
   write_results(out, info, records);
   std::map<std::string, std::size_t> counts;
   for (const auto& r : records) ++counts[r.row.value("outcome", std::string("?"))];
@@ -90,7 +90,7 @@ int finish(const BatchArgs& a, const std::string& out, const BatchInfo& info, co
   if (!a.no_plots) plots_failed = make_plots(out);
   if (!a.quiet) {
     std::string tally;
-    for (const char* o : {"goal", "collision", "timeout", "error", "hung", "crashed"})
+    for (const char* o : {"goal", "collision", "timeout", "stopped_short", "fault", "error", "hung", "crashed"})
       if (counts.count(o)) tally += std::string(tally.empty() ? "" : ", ") + o + " " + std::to_string(counts[o]);
     if (wall_s >= 0)
       std::printf("batch: %zu runs in %.1f s (%.1f runs/s): %s -> %s\n", records.size(), wall_s,
@@ -98,6 +98,11 @@ int finish(const BatchArgs& a, const std::string& out, const BatchInfo& info, co
     else
       std::printf("batch: merged %zu runs: %s -> %s\n", records.size(), tally.empty() ? "no runs" : tally.c_str(),
                   out.c_str());
+    if (stats && stats->workers_started > 0)
+      std::printf("batch: %zu worker process%s started, the largest resident memory of one %.1f MiB\n",
+                  stats->workers_started, stats->workers_started == 1 ? "" : "es", stats->max_rss_kb / 1024.0);
+    else if (stats)
+      std::printf("batch: resident memory of this process at most %.1f MiB\n", stats->max_rss_kb / 1024.0);
     const std::size_t failed = counts["error"] + counts["hung"] + counts["crashed"];
     if (failed) std::printf("batch: %zu runs failed (see the failure column of %s/runs.csv)\n", failed, out.c_str());
   }
@@ -132,12 +137,18 @@ int run_batch(const BatchArgs& a) {
   } else {
     spec.seeds = {1, static_cast<std::uint64_t>(a.runs)};
   }
-  for (const auto& m : a.modes) {
-    if (const std::string why = check_mode(m); !why.empty()) return usage("--modes: " + why);
-    if (std::count(a.modes.begin(), a.modes.end(), m) > 1) return usage("--modes: '" + m + "' is given twice");
+  std::vector<std::string> modes = a.modes;
+  if (modes == std::vector<std::string>{"all"}) {  // every planner this build has
+    modes.clear();
+    for (const planner::PlannerEntry& e : planner::planner_registry())
+      if (e.make) modes.push_back(e.name);
   }
-  if (a.modes.empty()) return usage("--modes: give at least one mode");
-  spec.modes = a.modes;
+  for (const auto& m : modes) {
+    if (const std::string why = check_mode(m); !why.empty()) return usage("--modes: " + why);
+    if (std::count(modes.begin(), modes.end(), m) > 1) return usage("--modes: '" + m + "' is given twice");
+  }
+  if (modes.empty()) return usage("--modes: give at least one mode");
+  spec.modes = modes;
   spec.sets = a.sets;
   Shard shard;
   if (!a.shard.empty() && !parse_shard(a.shard, shard, why)) return usage("--shard " + why);
@@ -193,7 +204,8 @@ int run_batch(const BatchArgs& a) {
   opt.on_progress = [&](std::size_t done, std::size_t total) { progress.update(done, total); };
 
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<RunOutput> outputs = execute_runs(jobs, opt);
+  RunnerStats stats;
+  std::vector<RunOutput> outputs = execute_runs(jobs, opt, &stats);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   progress.finish(outputs.size(), jobs.size());
 
@@ -210,7 +222,7 @@ int run_batch(const BatchArgs& a) {
     RunOutput& o = outputs[i - begin];
     records.push_back({all[i].scenario, all[i].mode, all[i].seed, std::move(o.row), std::move(o.path)});
   }
-  return finish(a, out, info, records, wall_s);
+  return finish(a, out, info, records, wall_s, &stats);
 }
 
 }  // namespace
@@ -225,7 +237,8 @@ void add_batch_command(CLI::App& app, Action& action) {
       "seed runs the family's scene of that seed, made in memory (`ramp generate --list`)");
   auto* runs = cmd->add_option("--runs", a->runs, "seeds 1..N (default 10)")->check(CLI::Range(1, 10'000'000));
   auto* seeds = cmd->add_option("--seeds", a->seeds, "A-B: an explicit seed range instead of --runs")->excludes(runs);
-  auto* modes = cmd->add_option("--modes", a->modes, "comma list of modes (default hybrid,holonomic) of " + planner::planner_names())
+  auto* modes = cmd->add_option("--modes", a->modes, "comma list of modes (default hybrid,holonomic) of " + planner::planner_names() +
+                                                  ", or all: every mode this build has")
                     ->delimiter(',')
                     ->allow_extra_args(false);
   auto* jobs = cmd->add_option("--jobs", a->jobs, "runs at a time (default: all cores this process may use)")->check(CLI::Range(1, 4096));

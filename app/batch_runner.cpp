@@ -17,6 +17,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -293,12 +294,15 @@ Worker spawn_worker(const std::vector<RunJob>& jobs, const std::vector<Fault>& f
   return w;
 }
 
-/// Close a worker's pipes and reap it (killed first if `kill`); returns its wait status.
-int reap(Worker& w, bool kill) {
+/// Close a worker's pipes and reap it (killed first if `kill`); returns its wait status and
+/// counts its largest resident memory in `stats`.
+int reap(Worker& w, bool kill, RunnerStats& stats) {
   if (kill) ::kill(w.pid, SIGKILL);
   close_fd(w.req_fd);
   int status = 0;
-  while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {}
+  rusage usage{};
+  while (::wait4(w.pid, &status, 0, &usage) < 0 && errno == EINTR) {}
+  stats.max_rss_kb = std::max(stats.max_rss_kb, static_cast<long>(usage.ru_maxrss));
   drain(w.res_fd, w.res);
   drain(w.err_fd, w.err);
   close_fd(w.res_fd);
@@ -344,7 +348,7 @@ RunOutput answer(const RunJob& job, const std::string& frame) {
 }
 
 std::vector<RunOutput> execute_in_processes(const std::vector<RunJob>& jobs, const RunnerOptions& opt,
-                                            const std::vector<Fault>& faults) {
+                                            const std::vector<Fault>& faults, RunnerStats& stats) {
   std::vector<RunOutput> out(jobs.size());
   const std::size_t pool = std::min<std::size_t>(std::max(1, opt.jobs), jobs.size());
   std::vector<Worker> workers(pool);
@@ -358,7 +362,10 @@ std::vector<RunOutput> execute_in_processes(const std::vector<RunJob>& jobs, con
     // Give every idle worker a run; start (or restart) workers while runs are left.
     for (Worker& w : workers) {
       if (next >= jobs.size()) break;
-      if (w.pid < 0) w = spawn_worker(jobs, faults, workers);
+      if (w.pid < 0) {
+        w = spawn_worker(jobs, faults, workers);
+        ++stats.workers_started;
+      }
       if (w.busy) continue;
       const std::uint64_t index = next++;
       w.busy = true;
@@ -367,8 +374,9 @@ std::vector<RunOutput> execute_in_processes(const std::vector<RunJob>& jobs, con
       w.budget = budget_of(jobs[index], opt);
       w.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(w.budget));
       if (!write_all(w.req_fd, &index, sizeof index)) {  // died while idle: a fresh worker takes the run
-        reap(w, true);
+        reap(w, true, stats);
         w = spawn_worker(jobs, faults, workers);
+        ++stats.workers_started;
         w.busy = true;
         w.index = index;
         w.budget = budget_of(jobs[index], opt);
@@ -400,14 +408,14 @@ std::vector<RunOutput> execute_in_processes(const std::vector<RunJob>& jobs, con
         ended = true;
       }
       if (w.res_fd < 0) {  // the worker is gone
-        const int status = reap(w, false);
+        const int status = reap(w, false, stats);
         if (w.busy) {
           record(w.index, died(jobs[w.index], w, status));
           ended = true;
         }
         w = Worker{};
       } else if (w.busy && Clock::now() >= w.deadline) {
-        reap(w, true);
+        reap(w, true, stats);
         record(w.index, {failed_row(*jobs[w.index].scenario, jobs[w.index].seed, kOutcomeHung, budget_text(w.budget)),
                          empty_path()});
         ended = true;
@@ -420,7 +428,7 @@ std::vector<RunOutput> execute_in_processes(const std::vector<RunJob>& jobs, con
     }
   }
   for (Worker& w : workers)
-    if (w.pid >= 0) reap(w, false);  // end of file on its requests ends it
+    if (w.pid >= 0) reap(w, false, stats);  // end of file on its requests ends it
   return out;
 }
 
@@ -439,11 +447,19 @@ Json failed_row(const sim::Scenario& scenario, std::uint64_t seed, const std::st
 
 void check_fault_environment() { parse_faults(); }
 
-std::vector<RunOutput> execute_runs(const std::vector<RunJob>& jobs, const RunnerOptions& options) {
+std::vector<RunOutput> execute_runs(const std::vector<RunJob>& jobs, const RunnerOptions& options,
+                                    RunnerStats* stats) {
   const std::vector<Fault> faults = parse_faults();
+  RunnerStats local;
+  RunnerStats& st = stats ? *stats : local;
+  st = RunnerStats{};
   if (jobs.empty()) return {};
-  return options.isolation == Isolation::thread ? execute_in_threads(jobs, options, faults)
-                                                : execute_in_processes(jobs, options, faults);
+  if (options.isolation == Isolation::process) return execute_in_processes(jobs, options, faults, st);
+  std::vector<RunOutput> out = execute_in_threads(jobs, options, faults);
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  st.max_rss_kb = usage.ru_maxrss;
+  return out;
 }
 
 }  // namespace ramp::app

@@ -54,6 +54,12 @@ inline constexpr double kPathPeriod = 0.2;  ///< path sample period [s]
 /// Smallest default wall-clock budget of a run [s]: short test scenarios still get time to start.
 inline constexpr double kMinDefaultBudget = 10.0;
 
+/// What the execution cost, beside the runs' own outputs.
+struct RunnerStats {
+  std::size_t workers_started{0};  ///< worker processes forked (replacements included); 0 with threads
+  long max_rss_kb{0};              ///< largest resident memory of a worker process (of this process with threads) [KiB]
+};
+
 struct RunnerOptions {
   int jobs{1};
   Isolation isolation{Isolation::process};
@@ -70,6 +76,8 @@ Json failed_row(const sim::Scenario& scenario, std::uint64_t seed, const std::st
 void check_fault_environment();
 
 /// Execute every job; outputs in job order.
-std::vector<RunOutput> execute_runs(const std::vector<RunJob>& jobs, const RunnerOptions& options);
+/// Execute every job; outputs in job order. `stats`, when given, receives what it cost.
+std::vector<RunOutput> execute_runs(const std::vector<RunJob>& jobs, const RunnerOptions& options,
+                                    RunnerStats* stats = nullptr);
 
 }  // namespace ramp::app

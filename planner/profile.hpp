@@ -1,10 +1,11 @@
 #pragma once
-// Named sets of RAMP-H's settings, chosen by `planner.profile`. The defaults of
-// planner_params.hpp are the `paper` profile: the paper's Sec. IV population of 3, 3 children
-// a planning cycle (SCENARIO_FORMAT.md's defaults, which a scenario file keeps meaning); `tuned`
-// spends the compute the planning cycle leaves (population 32, 40 children a cycle); keys the
-// planners share (margin_growth, which DWA reads too) it leaves alone. A profile sets its keys unless a key is given later than the profile
-// (in the file beside a profile in the file, or by a --set after the profile's --set).
+// Named sets of RAMP-H's settings, chosen by `planner.profile`; they apply in the RAMP-H modes
+// (hybrid, holonomic) and set nothing in the others, whose tuning stays theirs (DWA reads
+// margin_growth too). The defaults of planner_params.hpp are the `paper` profile: the paper's
+// Sec. IV population of 3, 3 children a planning cycle (SCENARIO_FORMAT.md's defaults, which a
+// scenario file keeps meaning); `tuned` spends the compute the planning cycle leaves. A profile
+// sets its keys unless a key is given later than the profile (in the file beside a profile in
+// the file, or by a --set after the profile's --set).
 
 #include <string>
 #include <utility>
@@ -23,10 +24,13 @@ inline const std::vector<Profile>& profiles() {
   static const std::vector<Profile> p{
       {"paper", "the defaults: the paper's population of 3 and 3 children a planning cycle", {}},
       {"tuned", "the search sized to the planning cycle's compute (p99 about 1 ms on 2 cores)",
-       {{"population", 32}, {"children_per_cycle", 40}}},
+       {{"population", 32}, {"children_per_cycle", 40}, {"margin_growth", 0.05}}},
   };
   return p;
 }
+
+/// Whether a profile sets anything in planner mode `mode`: RAMP-H's modes only.
+inline bool profile_applies_to(const std::string& mode) { return mode == "hybrid" || mode == "holonomic"; }
 
 /// The profile named `name`, or nullptr.
 inline const Profile* find_profile(const std::string& name) {

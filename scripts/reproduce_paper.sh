@@ -9,8 +9,7 @@
 # 3); the planners compared on the same seeds, RAMP-H with the profile tuned, with the
 # clairvoyant bound (results/compare/):
 #   PROFILE=tuned MODES=hybrid,holonomic,dwa,ompl,oracle OUT=results/compare scripts/reproduce_paper.sh
-# RAMP_COMMIT names the commit the binary was built from (default: this tree's, with -dirty
-# if it has uncommitted changes).
+# RAMP_COMMIT names the commit the binary was built from (scripts/provenance.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -24,17 +23,5 @@ args=(batch scenarios/paper-three-dynamic.yaml scenarios/paper-one-dynamic.yaml
       --set "planner.profile=$profile" --out "$out")
 if [ -n "${JOBS:-}" ]; then args+=(--jobs "$JOBS"); fi
 
-load="$(cut -d' ' -f1-3 /proc/loadavg)"
-start=$(date +%s.%N)
-"$ramp" "${args[@]}"
-end=$(date +%s.%N)
-
-{
-  echo "command: $ramp ${args[*]}"
-  echo "commit: ${RAMP_COMMIT:-$(git describe --always --dirty 2>/dev/null || echo unknown)}"
-  echo "date: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
-  echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //'), $(nproc) cores"
-  echo "load average before: $load"
-  awk -v a="$start" -v b="$end" 'BEGIN { printf "wall time: %.1f s (runs, tables and plots)\n", b - a }'
-} > "$out/provenance.txt"
-cat "$out/provenance.txt"
+. scripts/provenance.sh
+run_recorded "$out" "$ramp" "${args[@]}"

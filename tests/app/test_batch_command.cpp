@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../run_binary.hpp"
+#include "planner/registry.hpp"
 
 using namespace ramp::test;
 namespace fs = std::filesystem;
@@ -332,6 +333,8 @@ TEST_CASE("a run that fails, crashes or hangs is recorded and the batch goes on"
     INFO(r.err);
     REQUIRE(r.code == 0);
     CHECK(r.out.find("3 runs failed") != std::string::npos);
+    // Two workers, then one for the crashed run and one for the hung run: four, each measured.
+    CHECK(r.out.find("batch: 4 worker processes started, the largest resident memory of one ") != std::string::npos);
     const Csv csv = read_csv(d / "b/runs.csv");
     REQUIRE(csv.rows.size() == 5);
     CHECK(csv.at(1, "outcome") == "error");
@@ -365,6 +368,22 @@ TEST_CASE("a run that fails, crashes or hangs is recorded and the batch goes on"
     CHECK(csv.at(3, "outcome") == "hung");
     CHECK(csv.at(4, "trace_hash") == clean.at(4, "trace_hash"));
   }
+}
+
+TEST_CASE("--modes all runs every mode of the build, in the registry's order", "[batch]") {
+  TempDir d;
+  const Result r = run_ramp("batch scenarios/empty.yaml --modes all --seeds 1-1 --set duration=3 --no-plots --out " +
+                            (d / "all"));
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  std::vector<std::string> want;
+  for (const ramp::planner::PlannerEntry& e : ramp::planner::planner_registry())
+    if (e.make) want.push_back(e.name);
+  REQUIRE(want.size() >= 5);  // hybrid, holonomic, direct, oracle, dwa (and ompl when built)
+  CHECK(read_json(d / "all/summary.json")["batch"]["definition"]["modes"].get<std::vector<std::string>>() == want);
+  CHECK(read_csv(d / "all/runs.csv").rows.size() == want.size());
+  CHECK(r.out.find("worker processes started, the largest resident memory of one ") != std::string::npos);
+  CHECK(run_ramp("batch scenarios/empty.yaml --modes all,hybrid --seeds 1-1 --out " + (d / "x")).code == 2);
 }
 
 TEST_CASE("plots are PNG files; when the plotting fails the tables are still written and the exit is 1", "[batch]") {

@@ -39,7 +39,7 @@ inline const Names<std::string>& planner_profiles() {
 
 /// "`paper`: doc; `tuned`: doc (population 32, ...)": the profile key's meaning.
 inline std::string planner_profiles_doc() {
-  std::string doc = "named settings of RAMP-H under the keys given here or by `--set`: ";
+  std::string doc = "named settings of RAMP-H (modes hybrid and holonomic; the other modes ignore it) under the keys given here or by `--set`: ";
   for (const planner::Profile& p : planner::profiles()) {
     doc += std::string(&p == &planner::profiles().front() ? "`" : "; `") + p.name + "`: " + p.doc;
     std::string values;

@@ -32,7 +32,9 @@ std::optional<Scenario> read_scenario(Checker& c, const yaml::Node& root) {
     // A profile sets its keys unless one is given later: in the file beside a profile in the
     // file, or by a --set after the profile's (a node's source: 0 the file, k the k-th --set).
     const yaml::Node* given = Checker::get(f, "profile").node;
-    if (const planner::Profile* profile = ok && given ? planner::find_profile(s.planner.profile) : nullptr)
+    if (const planner::Profile* profile = ok && given && planner::profile_applies_to(s.planner.mode)
+                                              ? planner::find_profile(s.planner.profile)
+                                              : nullptr)
       planner::for_each_param(s.planner, [&](const planner::ParamInfo& info, auto& field) {
         const yaml::Node* key = Checker::get(f, info.key).node;
         if (key && key->mark.source >= given->mark.source) return;

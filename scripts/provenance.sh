@@ -1,0 +1,22 @@
+# Sourced by the scripts that regenerate a folder of results/: run_recorded OUT COMMAND...
+# runs the command and writes OUT/provenance.txt (the command, the commit the binary was built
+# from, the machine, its load before and the wall time). RAMP_COMMIT names the commit (default:
+# this tree's, with -dirty if it has uncommitted changes).
+run_recorded() {
+  local out="$1"
+  shift
+  local load start end
+  load="$(cut -d' ' -f1-3 /proc/loadavg)"
+  start=$(date +%s.%N)
+  "$@"
+  end=$(date +%s.%N)
+  {
+    echo "command: $*"
+    echo "commit: ${RAMP_COMMIT:-$(git describe --always --dirty 2>/dev/null || echo unknown)}"
+    echo "date: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
+    echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //'), $(nproc) cores"
+    echo "load average before: $load"
+    awk -v a="$start" -v b="$end" 'BEGIN { printf "wall time: %.1f s (runs, tables and plots)\n", b - a }'
+  } > "$out/provenance.txt"
+  cat "$out/provenance.txt"
+}
