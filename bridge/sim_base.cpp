@@ -53,9 +53,9 @@ bool SimBase::started() const {
 sim::RunSummary SimBase::run(StopFlag& stop, const OnPublish& on_publish) {
   sim::Plant plant(sc_);
   const sim::World& world = plant.world();
-  const int n = plant.body_count();
   std::uint64_t seq = 0;
   std::vector<ObstacleSample> published;
+  std::vector<planner::ObstacleObservation> sensed;
   const auto publish = [&] {
     const double now = steady_seconds();
     OdometrySample r;
@@ -63,23 +63,24 @@ sim::RunSummary SimBase::run(StopFlag& stop, const OnPublish& on_publish) {
     r.state.t = now;
     r.received = now;
     r.seq = ++seq;
+    // The obstacles' states as the scenario's hostile conditions deliver them: a lost cycle
+    // publishes none; old ones are stamped as old.
     published.clear();
-    for (int i = 1; i < n; ++i) {
-      if (world.is_static(i)) continue;
-      const sim::BodyKinematics k = plant.kinematics(i);
+    const bool delivered = plant.sense(sensed);
+    for (std::size_t i = 0; delivered && i < sensed.size(); ++i) {
+      const planner::ObstacleObservation& s = sensed[i];
+      if (world.is_static(s.id + 1)) continue;
       ObstacleSample o;
-      o.index = i - 1;
-      o.state.t = now;
-      o.state.pose = k.pose;
-      o.state.v = k.v;
-      o.state.w = k.w;
+      o.index = s.id;
+      o.state = s.state;
+      o.state.t = now - (plant.time() - s.state.t);
       o.received = now;
       published.push_back(o);
     }
     {
       std::lock_guard<std::mutex> l(m_);
       robot_ = r;
-      obstacles_ = published;
+      if (delivered) obstacles_ = published;
     }
     if (on_publish) on_publish(r, published);
   };

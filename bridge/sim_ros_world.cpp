@@ -36,7 +36,7 @@ sim::RunSummary SimRosWorld::run(StopFlag& stop, const RosClock& clock, const Pu
     publish(Body{true, 0}, odometry_of(robot_frame_, r.state, stamp));
     for (const ObstacleSample& o : obs) {
       const auto k = static_cast<std::size_t>(o.index);
-      publish(Body{false, k}, odometry_of(frames_[k], o.state, stamp));
+      publish(Body{false, k}, odometry_of(frames_[k], o.state, stamp - (o.received - o.state.t)));  // hostile.latency
     }
   });
   std::this_thread::sleep_for(std::chrono::duration<double>(kLeaveS));

@@ -98,9 +98,10 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     f.paused = paused;
     rec.frames.push_back(std::move(f));
   };
-  auto observe = [&]() -> const std::vector<planner::ObstacleObservation>& {
-    plant.observe(observations);
-    return observations;
+  // A sensing cycle: what the planner receives of the obstacles (hostile conditions included);
+  // a lost cycle (hostile.dropout) does not call the planner.
+  auto sense = [&](double t, const char* cycle) {
+    if (plant.sense(observations)) fault.check(planner.sense(t, observations), cycle, t);
   };
   FirstContact& contact = sum.first_contact;
   // The robot at rest [m/s, rad/s]: a planner that declared the goal has stopped.
@@ -119,7 +120,8 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   record_frame(0.0, Twist{}, false);
   {
     auto g = lock();
-    if (!fault.check(planner.sense(0.0, observe()), "first sensing cycle", 0.0)) {
+    sense(0.0, "first sensing cycle");  // never lost
+    if (!fault.raised()) {
       const auto c0 = Clock::now();
       fault.check(planner.start(0.0, odometry), "start", 0.0);
       sum.start_ms = seconds_since(c0) * 1e3;
@@ -148,7 +150,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     {
       auto g = lock();
       if (t >= sense_n * sense_period - kTimeEps) {
-        fault.check(planner.sense(t, observe()), "sensing cycle", t);
+        sense(t, "sensing cycle");
         ++sense_n;
         planner_changed = true;
       }

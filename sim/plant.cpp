@@ -7,6 +7,12 @@ namespace ramp::sim {
 
 namespace {
 constexpr double kTimeEps = 1e-9;  ///< [s]
+
+std::vector<bool> static_flags(const Scenario& sc) {
+  std::vector<bool> out;
+  for (const ObstacleSpec& o : sc.obstacles) out.push_back(o.is_static);
+  return out;
+}
 }  // namespace
 
 const char* to_string(Outcome o) {
@@ -23,14 +29,32 @@ const char* to_string(Outcome o) {
 Plant::Plant(const Scenario& sc, const PlantOptions& opt)
     : sc_(sc),
       world_(sc, opt),
+      disruption_states_(sc.obstacles.size(), ObstacleDisruption::State::none),
+      sensor_(sc.hostile, sc.seed, static_flags(sc)),
       odometry_(sc.robot.start, opt.motion_error ? sc.robot.motion_error.odometry : MotionError{}.odometry,
                 Rng::stream(sc.seed, 2)),
       commands_(world_.body_count()) {
   scripts_.reserve(sc.obstacles.size());
-  for (std::size_t i = 0; i < sc.obstacles.size(); ++i) scripts_.emplace_back(sc.obstacles[i], sc.seed, i);
+  disruptions_.reserve(sc.obstacles.size());
+  for (std::size_t i = 0; i < sc.obstacles.size(); ++i) {
+    scripts_.emplace_back(sc.obstacles[i], sc.seed, i);
+    disruptions_.emplace_back(sc.hostile, sc.seed, i, sc.obstacles[i].is_static);
+  }
   metrics_.v_max = sc.robot.limits.v;
   hash_poses();
   metrics_.min_clearance = world_.robot_clearance();
+  record_for_sensor();
+}
+
+void Plant::record_for_sensor() {
+  if (!sensor_.records()) return;
+  std::vector<BodyState> states;
+  states.reserve(world_.body_count() - 1);
+  for (int i = 1; i < world_.body_count(); ++i) {
+    const BodyKinematics k = world_.kinematics(i);
+    states.push_back(BodyState{world_.time(), k.pose, k.v, k.w});
+  }
+  sensor_.record(world_.time(), std::move(states));
 }
 
 void Plant::hash_poses() {
@@ -57,15 +81,30 @@ void Plant::observe(std::vector<planner::ObstacleObservation>& out) const {
   }
 }
 
+bool Plant::sense(std::vector<planner::ObstacleObservation>& out) {
+  observe(broadcast_);
+  return sensor_.sense(world_.time(), broadcast_, out);
+}
+
 void Plant::step(const Twist& robot_command, bool paused) {
   const double t = world_.time();
   commands_[0] = robot_command;
-  for (int i = 1; i < world_.body_count(); ++i) commands_[i] = scripts_[i - 1].command(t, world_.kinematics(i).pose);
+  for (int i = 1; i < world_.body_count(); ++i) {
+    const Twist script = scripts_[i - 1].command(t, world_.kinematics(i).pose);
+    disruption_states_[i - 1] = disruptions_[i - 1].state(t);
+    commands_[i] = apply(disruption_states_[i - 1], script);
+  }
   const BodyKinematics before = world_.kinematics(0);
   world_.step(commands_);
   const BodyKinematics after = world_.kinematics(0);
   const double t1 = world_.time();
   odometry_.update(before.pose, after.pose, after.v, after.w, t1, world_.dt());
+  const OdometryJump& jump = sc_.hostile.odometry_jump;
+  if (!odometry_jumped_ && t1 >= jump.at - kTimeEps) {
+    odometry_.jump(Pose{jump.dx, jump.dy, jump.dtheta});
+    odometry_jumped_ = true;
+  }
+  record_for_sensor();
   metrics_.add(before, after, world_.dt(), world_.in_contact(0), paused);
   metrics_.min_clearance = std::min(metrics_.min_clearance, world_.robot_clearance());
   hash_poses();

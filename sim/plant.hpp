@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "planner/planner.hpp"
+#include "sim/obstacle_disruption.hpp"
 #include "sim/obstacle_script.hpp"
+#include "sim/obstacle_sensor.hpp"
 #include "sim/odometry.hpp"
 #include "sim/outcome.hpp"
 #include "sim/plant_options.hpp"
@@ -37,13 +39,18 @@ class Plant {
   /// The robot's odometry now: what a planner sees of the robot.
   const BodyState& odometry() const { return odometry_.state(); }
   /// Every obstacle's state now as it would broadcast it (id: its index in the scenario), static
-  /// ones included, stamped with the sim time.
+  /// ones included, stamped with the sim time: ground truth.
   void observe(std::vector<planner::ObstacleObservation>& out) const;
+  /// A sensing cycle now: what the planner receives of observe() under the scenario's hostile
+  /// conditions (sim/obstacle_sensor.hpp). False: the cycle is lost and `out` is left as it was.
+  bool sense(std::vector<planner::ObstacleObservation>& out);
 
   /// One physics step: the robot driven by `robot_command`, the obstacles by their scripts;
   /// then odometry, metrics (`paused`: the planner paused for imminent collision), contacts,
   /// trace hash.
   void step(const Twist& robot_command, bool paused = false);
+  /// What disrupts obstacle i (0-based, the scenario's order) at the last step.
+  ObstacleDisruption::State disruption(std::size_t i) const { return disruption_states_[i]; }
   /// Contacts of the robot that began in the last step.
   const std::vector<Contact>& new_contacts() const { return world_.robot_contacts(); }
   int collisions() const { return collisions_; }
@@ -60,11 +67,17 @@ class Plant {
 
  private:
   void hash_poses();
+  void record_for_sensor();
 
   const Scenario& sc_;
   World world_;
   std::vector<ObstacleScript> scripts_;
+  std::vector<ObstacleDisruption> disruptions_;
+  std::vector<ObstacleDisruption::State> disruption_states_;
+  ObstacleSensor sensor_;
+  std::vector<planner::ObstacleObservation> broadcast_;  ///< scratch of sense()
   Odometry odometry_;
+  bool odometry_jumped_{false};
   RunMetrics metrics_;
   TraceHash hash_;
   std::vector<Twist> commands_;

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,38 @@ struct SimParams {
   bool stop_on_collision{true};  ///< end the run as `collision` at the robot's first contact
 };
 
+/// Hostile conditions (`hostile:`), each off at its default. Every draw comes from the run's seed,
+/// each condition on its own random stream, so turning one on changes no other draw.
+struct ObstacleNoise {
+  double position{0.0};   ///< std dev of each coordinate of a moving obstacle's broadcast position [m]
+  double heading{0.0};    ///< std dev of its broadcast heading [rad]
+  double speed{0.0};      ///< std dev of its broadcast forward speed [m/s]
+  double turn_rate{0.0};  ///< std dev of its broadcast turn rate [rad/s]
+};
+
+/// Halts or reversals of the moving obstacles: each obstacle's own Poisson process.
+struct ObstacleFault {
+  double rate{0.0};  ///< expected starts per second of each moving obstacle [1/s]; 0: never
+  double time{1.0};  ///< how long each lasts [s]
+};
+
+/// A kidnapped-robot step of the odometry the planner sees.
+struct OdometryJump {
+  double at{std::numeric_limits<double>::infinity()};  ///< when [s]; +inf: never
+  double dx{0.0};                                      ///< world frame [m]
+  double dy{0.0};                                      ///< world frame [m]
+  double dtheta{0.0};                                  ///< heading [rad]
+};
+
+struct HostileSpec {
+  double dropout{0.0};  ///< probability that a sensing cycle after t = 0 is lost
+  double latency{0.0};  ///< age of the obstacles' states when the planner receives them [s]
+  ObstacleNoise noise;
+  ObstacleFault halts;      ///< the obstacle stands (commanded to zero)
+  ObstacleFault reversals;  ///< the obstacle drives its script's command backwards (-v, -w)
+  OdometryJump odometry_jump;
+};
+
 /// The hardware bridge (`ramp bridge`, `ramp sim-ros`): ROS topics and rates. Topic names are
 /// ROS graph names, relative ones resolved in the node's namespace (ROS_NAMESPACE).
 struct BridgeSpec {
@@ -127,6 +160,7 @@ struct Scenario {
   std::vector<ObstacleSpec> obstacles;
   planner::PlannerParams planner;
   SimParams sim;
+  HostileSpec hostile;    ///< every condition off by default
   BridgeSpec bridge;      ///< obstacle_odom has one entry per obstacle after loading
   std::string source;  ///< file it was loaded from
 };

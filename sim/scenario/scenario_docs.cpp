@@ -125,6 +125,7 @@ std::vector<DocSection> doc_sections() {
       {"steps", table(*obstacle.find("script")->block)},
       {"planner-params", planner_params_markdown()},
       {"sim", table(section("sim"))},
+      {"hostile", table(section("hostile"))},
       {"bridge", table(section("bridge"))},
       {"generators", gen::families_markdown()},
   };

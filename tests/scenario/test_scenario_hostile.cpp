@@ -56,7 +56,7 @@ TEST_CASE("empty files and files that are not a scenario map", "[scenario][hosti
   CHECK_ERROR(only_error("# only a comment\n"), "t.yaml", 1, 1, "empty file");
   CHECK_ERROR(only_error("just some text\n"), "t.yaml", 1, 1,
               "the top level must be a map of scenario keys (name, description, seed, duration, world, robot, "
-              "obstacles, planner, sim, bridge), got 'just some text'");
+              "obstacles, planner, sim, hostile, bridge), got 'just some text'");
   CHECK_ERROR(only_error("- name: t\n- world: 1\n"), "t.yaml", 1, 1, "the top level must be a map of scenario keys");
   CHECK_ERROR(only_error("~\n"), "t.yaml", 1, 1, "the top level must be a map of scenario keys");
   CHECK_ERROR(only_error("{{{"), "t.yaml", 1, 1, "YAML syntax error");

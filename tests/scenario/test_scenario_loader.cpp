@@ -308,7 +308,7 @@ TEST_CASE("an empty optional block means its default", "[scenario]") {
 TEST_CASE("unknown keys are named with the keys allowed there", "[scenario][errors]") {
   CHECK_ERROR(only_error(kBase + "colour: red\n"), "t.yaml", 4, 1,
               "unknown key 'colour' in the top level (allowed: name, description, seed, duration, world, robot, "
-              "obstacles, planner, sim, bridge)");
+              "obstacles, planner, sim, hostile, bridge)");
   CHECK_ERROR(only_error("name: t\n"
                          "world: {size: [4, 4]}\n"
                          "robot:\n"
@@ -725,7 +725,7 @@ TEST_CASE("all problems are reported in one pass, at most 50", "[scenario][error
   const LoadResult m = load(many);
   REQUIRE(m.errors.size() == 50);
   CHECK(m.errors[0].str() == "t.yaml:4:1: unknown key 'k0' in the top level (allowed: name, description, seed, duration, "
-                             "world, robot, obstacles, planner, sim, bridge)");
+                             "world, robot, obstacles, planner, sim, hostile, bridge)");
   CHECK(m.errors[48].line == 52);
   CHECK(m.errors[49].message == "too many errors; stopping after 49");
 }

@@ -7,6 +7,7 @@
 #include "sim/scenario/key.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/scenario/sections/bridge.hpp"
+#include "sim/scenario/sections/hostile.hpp"
 #include "sim/scenario/sections/obstacles.hpp"
 #include "sim/scenario/sections/planner.hpp"
 #include "sim/scenario/sections/robot.hpp"
@@ -38,6 +39,9 @@ struct Table<Scenario> {
     f(Key("obstacles", "", "bodies with scripted motion, see `obstacles[]`").at_most(kMaxObstacles), s.obstacles);
     f(Key("planner", "", "the planner's settings, see `planner`"), s.planner);
     f(Key("sim", "", "the simulator's settings, see `sim`"), s.sim);
+    f(Key("hostile", "", "hostile conditions (sensing dropouts and latency, noise, obstacles that halt or reverse, "
+                         "an odometry jump), each off by default, see `hostile`"),
+      s.hostile);
     f(Key("bridge", "", "ROS topics and rates of `ramp bridge` and `ramp sim-ros`, see `bridge`"), s.bridge);
   }
 };
