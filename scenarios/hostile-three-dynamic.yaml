@@ -31,4 +31,4 @@ hostile:
   noise: {position: 0.03, heading: 0.05, speed: 0.03, turn_rate: 0.05}   # std devs [m, rad, m/s, rad/s]
   halts: {rate: 0.05, time: 2}            # about once in 20 s per obstacle, for 2 s
   reversals: {rate: 0.03, time: 1.5}      # about once in 33 s per obstacle, for 1.5 s
-  odometry_jump: {at: 8, dx: 0.15, dy: -0.1, dtheta: 0.1}               # [s, m, m, rad]
+  odometry_jump: {at: 8, dx: 0.1, dy: -0.05, dtheta: 0.05}              # [s, m, m, rad]

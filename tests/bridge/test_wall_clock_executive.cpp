@@ -270,3 +270,41 @@ TEST_CASE("SimBase holds the world at t = 0 until the first command, and stops a
   CHECK(summary.path_length < 0.3);  // 0.45 m had it kept going
   CHECK(sim.robot().state.v == Approx(0.0).margin(1e-6));
 }
+
+TEST_CASE("SimBase publishes the obstacles under the scenario's hostile conditions", "[bridge][sim_base][hostile]") {
+  // Latency: each obstacle state published is 0.5 s old and stamped so.
+  {
+    const sim::Scenario sc = scenario({"hostile.latency=0.5"});
+    SimBase sim(sc, SimBaseParams::from(sc));
+    StopFlag stop;
+    std::thread world([&] { sim.run(stop); });
+    sim.send(Twist{});
+    std::vector<ObstacleSample> obs;
+    REQUIRE(eventually(
+        [&] {
+          sim.obstacles(obs);
+          return !obs.empty() && obs[0].received - obs[0].state.t > 0.49;
+        },
+        10.0));
+    CHECK(obs[0].received - obs[0].state.t == Approx(0.5).margin(0.011));
+    stop.request("test");
+    world.join();
+  }
+  // Every publication after t = 0 lost: the obstacle seems to stand at its start while it drives.
+  {
+    const sim::Scenario sc = scenario({"hostile.dropout=1"});
+    SimBase sim(sc, SimBaseParams::from(sc));
+    StopFlag stop;
+    sim::RunSummary summary;
+    std::thread world([&] { summary = sim.run(stop); });
+    sim.send(Twist{});
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    stop.request("test");
+    world.join();
+    CHECK(summary.sim_time > 0.5);
+    std::vector<ObstacleSample> obs;
+    sim.obstacles(obs);
+    REQUIRE(obs.size() == 1);
+    CHECK(obs[0].state.pose.x == Approx(sc.obstacles[0].start.x).margin(1e-6));
+  }
+}

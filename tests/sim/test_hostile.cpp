@@ -84,6 +84,11 @@ TEST_CASE("hostile.dropout: lost sensing cycles are not given to the planner; th
     CHECK(kept > 0.3);
     CHECK(kept < 0.7);
   }
+  // --realtime runs the same plant: p = 1 there too leaves the planner with the cycle at t = 0.
+  RunOptions realtime;
+  realtime.realtime = true;
+  CHECK(run_scenario(load("paper-three-dynamic.yaml", {"duration=1", "hostile.dropout=1"}), realtime)
+            .summary.sensing_cycles == 1);
   // The same seed loses the same cycles.
   CHECK(run_scenario(load("paper-three-dynamic.yaml", {"duration=10", "hostile.dropout=0.5"})).summary.trace_hash ==
         rh.summary.trace_hash);
