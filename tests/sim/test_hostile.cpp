@@ -54,7 +54,7 @@ void drive(Plant& p, double seconds, const Twist& cmd, F&& each) {
 
 }  // namespace
 
-TEST_CASE("hostile: a file with every condition at its default runs bit for bit as one without", "[hostile]") {
+TEST_CASE("hostile: a file with every condition at its default runs bit for bit as one without them", "[hostile]") {
   const auto plain = run_scenario(load("paper-three-dynamic.yaml", {"duration=20"}));
   const auto zero = run_scenario(load("paper-three-dynamic.yaml",
                                       {"duration=20", "hostile.dropout=0", "hostile.latency=0", "hostile.noise.speed=0",
@@ -63,7 +63,7 @@ TEST_CASE("hostile: a file with every condition at its default runs bit for bit 
   CHECK(plain.summary.sensing_cycles == zero.summary.sensing_cycles);
 }
 
-TEST_CASE("hostile.dropout: lost sensing cycles are not given to the planner; the first never is", "[hostile]") {
+TEST_CASE("hostile.dropout: lost sensing cycles are not given to the planner, the first never is", "[hostile]") {
   Plant all(text(kMover, {"hostile.dropout=1"}));
   std::vector<planner::ObstacleObservation> out;
   CHECK(all.sense(out));  // t = 0
@@ -120,7 +120,7 @@ TEST_CASE("hostile.latency: the planner receives the states of `latency` ago, st
   CHECK(got[0].state.pose.x < now[0].state.pose.x - 0.3 * latency * 0.99);  // the mover is 9 cm further on
 }
 
-TEST_CASE("hostile.noise: received states are noisy with the given spread; ground truth is not", "[hostile]") {
+TEST_CASE("hostile.noise: received states are noisy with the given spread, ground truth is not", "[hostile]") {
   const Scenario sc = text(kMover, {"hostile.noise.position=0.05", "hostile.noise.heading=0.1",
                                     "hostile.noise.speed=0.02", "hostile.noise.turn_rate=0.2"});
   Plant p(sc), q(text(kMover));
@@ -212,7 +212,7 @@ TEST_CASE("hostile.halts and reversals: visible in the obstacle's ground-truth t
   for (double t = 0; t < 10; t += 0.1) CHECK(fixed.state(t) == S::none);
 }
 
-TEST_CASE("hostile.odometry_jump: the odometry jumps at `at` and stays off; the robot does not", "[hostile]") {
+TEST_CASE("hostile.odometry_jump: the odometry jumps at `at` and stays off, the robot does not", "[hostile]") {
   const Scenario sc = text(kMover, {"hostile.odometry_jump.at=2", "hostile.odometry_jump.dx=0.3",
                                     "hostile.odometry_jump.dy=-0.2", "hostile.odometry_jump.dtheta=0.1"});
   Plant p(sc), q(text(kMover));
