@@ -212,7 +212,7 @@ void add_run_command(CLI::App& app, Action& action) {
   cmd->add_option("--video-size", a->video_options.width, "width and height of a run's picture [px]")
       ->check(CLI::Range(64, 4096));
   cmd->add_option("--video-preset", a->video_options.preset,
-                  "x264 preset: ultrafast (fastest, largest file) ... veryslow; default veryfast");
+                  "x264 preset: ultrafast (fastest, largest file) ... veryslow; default ultrafast");
   cmd->add_option("--snapshots", a->snapshots, "K FILE.png: K frames evenly spaced from start to end, side by side")
       ->expected(2);
   cmd->add_option("--snapshot-times", a->figures.times, "T1,T2,...: the --snapshots frames at these sim times [s]")

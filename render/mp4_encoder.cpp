@@ -1,6 +1,8 @@
 #include "render/mp4_encoder.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -8,7 +10,6 @@ extern "C" {
 #include <libavutil/error.h>
 #include <libavutil/log.h>
 #include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 }
 
 namespace ramp::render {
@@ -21,7 +22,57 @@ std::string av_error(const std::string& what, int code) {
   return what + ": " + buf;
 }
 
+/// BT.601 limited-range luma of one pixel, 8-bit coefficients (swscale's differ by at most 1).
+inline std::uint8_t luma(const std::uint8_t* bgr) {
+  return static_cast<std::uint8_t>(((66 * bgr[2] + 129 * bgr[1] + 25 * bgr[0] + 128) >> 8) + 16);
+}
+
+/// One block: pixels [x0, x1) of rows a and b (b the row below a) into Y rows ya, yb and chroma u, v.
+void convert_block(const std::uint8_t* a, const std::uint8_t* b, int x0, int x1, std::uint8_t* ya, std::uint8_t* yb,
+                   std::uint8_t* u, std::uint8_t* v) {
+  constexpr int kBias = (128 << 10) + 512;  // chroma offset and rounding, over 4 pixels' sums
+  for (int x = x0; x < x1; x += 2) {
+    const std::uint8_t* p = a + 3 * x;
+    const std::uint8_t* q = b + 3 * x;
+    ya[x] = luma(p);
+    ya[x + 1] = luma(p + 3);
+    yb[x] = luma(q);
+    yb[x + 1] = luma(q + 3);
+    const int bs = p[0] + p[3] + q[0] + q[3], gs = p[1] + p[4] + q[1] + q[4], rs = p[2] + p[5] + q[2] + q[5];
+    u[x / 2] = static_cast<std::uint8_t>((-38 * rs - 74 * gs + 112 * bs + kBias) >> 10);
+    v[x / 2] = static_cast<std::uint8_t>((112 * rs - 94 * gs - 18 * bs + kBias) >> 10);
+  }
+}
+
 }  // namespace
+
+int I420Converter::convert(const cv::Mat& bgr, std::uint8_t* const planes[3], const int linesize[3]) {
+  const bool all = last_.size() != bgr.size() || last_.type() != bgr.type();
+  if (all) last_.create(bgr.size(), bgr.type());
+  const int w = bgr.cols;
+  const std::size_t row = static_cast<std::size_t>(w) * 3;
+  int converted = 0;
+  for (int y = 0; y + 1 < bgr.rows; y += 2) {
+    const std::uint8_t* a = bgr.ptr<std::uint8_t>(y);
+    const std::uint8_t* b = bgr.ptr<std::uint8_t>(y + 1);
+    std::uint8_t* la = last_.ptr<std::uint8_t>(y);
+    std::uint8_t* lb = last_.ptr<std::uint8_t>(y + 1);
+    if (!all && std::memcmp(a, la, row) == 0 && std::memcmp(b, lb, row) == 0) continue;
+    std::uint8_t* ya = planes[0] + static_cast<std::ptrdiff_t>(y) * linesize[0];
+    std::uint8_t* u = planes[1] + static_cast<std::ptrdiff_t>(y / 2) * linesize[1];
+    std::uint8_t* v = planes[2] + static_cast<std::ptrdiff_t>(y / 2) * linesize[2];
+    for (int x0 = 0; x0 < w; x0 += kBlock) {
+      const int x1 = std::min(w, x0 + kBlock);
+      const std::size_t at = static_cast<std::size_t>(x0) * 3, len = static_cast<std::size_t>(x1 - x0) * 3;
+      if (!all && std::memcmp(a + at, la + at, len) == 0 && std::memcmp(b + at, lb + at, len) == 0) continue;
+      std::memcpy(la + at, a + at, len);
+      std::memcpy(lb + at, b + at, len);
+      convert_block(a, b, x0, x1, ya, ya + linesize[0], u, v);
+      ++converted;
+    }
+  }
+  return converted;
+}
 
 struct Mp4Encoder::State {
   AVFormatContext* fmt{nullptr};
@@ -29,13 +80,13 @@ struct Mp4Encoder::State {
   AVStream* stream{nullptr};
   AVFrame* frame{nullptr};
   AVPacket* packet{nullptr};
-  SwsContext* sws{nullptr};
+  std::size_t frame_bytes{0};  ///< one YUV 4:2:0 picture, its planes back to back
+  I420Converter converter;
   std::int64_t next_pts{0};
   bool header_written{false};
   bool closed{false};
 
   ~State() {
-    sws_freeContext(sws);
     av_packet_free(&packet);
     av_frame_free(&frame);
     avcodec_free_context(&codec);
@@ -63,6 +114,23 @@ struct Mp4Encoder::State {
         return false;
       }
     }
+  }
+
+  /// Make the frame's picture writable and its own, keeping what it holds (the converter
+  /// redoes only what changed): a copy when the encoder still holds it. Y, U and V back to back.
+  bool own_buffer(int width, int height) {
+    if (frame->buf[0] && av_buffer_is_writable(frame->buf[0])) return true;
+    if (frame->buf[0] ? av_buffer_make_writable(&frame->buf[0]) < 0
+                      : !(frame->buf[0] = av_buffer_alloc(frame_bytes + AV_INPUT_BUFFER_PADDING_SIZE)))
+      return false;
+    std::uint8_t* y = frame->buf[0]->data;
+    const std::size_t pixels = static_cast<std::size_t>(width) * height;
+    frame->data[0] = y;
+    frame->data[1] = y + pixels;
+    frame->data[2] = y + pixels + pixels / 4;
+    frame->linesize[0] = width;
+    frame->linesize[1] = frame->linesize[2] = width / 2;
+    return true;
   }
 };
 
@@ -125,14 +193,9 @@ bool Mp4Encoder::open(const std::string& path, const EncoderOptions& o, std::str
   s.frame->format = AV_PIX_FMT_YUV420P;
   s.frame->width = o.width;
   s.frame->height = o.height;
-  if ((r = av_frame_get_buffer(s.frame, 0)) < 0) {
-    error = av_error("frame buffer", r);
-    return false;
-  }
-  s.sws = sws_getContext(o.width, o.height, AV_PIX_FMT_BGR24, o.width, o.height, AV_PIX_FMT_YUV420P, SWS_BILINEAR,
-                         nullptr, nullptr, nullptr);
-  if (!s.sws) {
-    error = "no BGR to YUV 4:2:0 conversion";
+  s.frame_bytes = static_cast<std::size_t>(o.width) * o.height * 3 / 2;
+  if (!s.own_buffer(o.width, o.height)) {
+    error = "out of memory";
     return false;
   }
   return true;
@@ -144,15 +207,13 @@ bool Mp4Encoder::write(const cv::Mat& bgr, std::string& error) {
     error = "a frame is not 8-bit BGR of the video's size";
     return false;
   }
-  int r = av_frame_make_writable(s.frame);
-  if (r < 0) {
-    error = av_error("frame buffer", r);
+  if (!s.own_buffer(bgr.cols, bgr.rows)) {
+    error = "out of memory";
     return false;
   }
-  const std::uint8_t* src[1] = {bgr.data};
-  const int stride[1] = {static_cast<int>(bgr.step[0])};
-  sws_scale(s.sws, src, stride, 0, bgr.rows, s.frame->data, s.frame->linesize);
+  s.converter.convert(bgr, s.frame->data, s.frame->linesize);
   s.frame->pts = s.next_pts++;
+  int r;
   if ((r = avcodec_send_frame(s.codec, s.frame)) < 0) {
     error = av_error("encoding", r);
     return false;

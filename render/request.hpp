@@ -13,7 +13,7 @@ struct VideoOptions {
   double fps{30.0};   ///< frames per second of sim time
   int width{960};     ///< [px] of one run's panel, even (H.264 in 4:2:0)
   int height{960};    ///< [px] of one run's panel, even
-  std::string preset{"veryfast"};  ///< x264 preset, ultrafast (fastest, largest) ... veryslow
+  std::string preset{"ultrafast"};  ///< x264 preset, ultrafast (fastest, largest) ... veryslow
 };
 
 /// Where the time of a write_video call went.
