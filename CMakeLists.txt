@@ -111,7 +111,7 @@ endforeach()
 add_library(ramp_render STATIC ${RAMP_RENDER_SRC})
 set_target_properties(ramp_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ramp_render PUBLIC ${OpenCV_INCLUDE_DIR})
-pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil)
 target_link_libraries(ramp_render PUBLIC ramp_render_io ${OpenCV_LIBS} PkgConfig::FFMPEG)
 add_library(ramp_render_plugin MODULE render/plugin.cpp)
 set_target_properties(ramp_render_plugin PROPERTIES OUTPUT_NAME ramp_render PREFIX lib

@@ -2,12 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+}
 
 #include "render/draw.hpp"
 #include "render/frame_painter.hpp"
@@ -151,19 +156,61 @@ cv::Mat path_figure(const sim::Scenario& scenario, const sim::RunResult& run, in
   return img;
 }
 
+namespace {
+
+/// `bgr` (8-bit BGR) as the bytes of a PNG file, through FFmpeg's PNG encoder (zlib level 6):
+/// the video's library, so that the renderer needs no image-file library (OpenCV's pulls in
+/// ~80 more shared libraries, 0.1-0.3 s of loading for every `ramp run --video`).
+bool encode_png(const cv::Mat& bgr, std::vector<std::uint8_t>& out, std::string& error) {
+  const AVCodec* png = avcodec_find_encoder(AV_CODEC_ID_PNG);
+  AVCodecContext* c = png ? avcodec_alloc_context3(png) : nullptr;
+  AVFrame* f = av_frame_alloc();
+  AVPacket* p = av_packet_alloc();
+  bool ok = false;
+  cv::Mat rgb;
+  if (!png) error = "FFmpeg here has no PNG encoder";
+  else if (!c || !f || !p) error = "out of memory";
+  else {
+    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+    c->width = rgb.cols;
+    c->height = rgb.rows;
+    c->pix_fmt = AV_PIX_FMT_RGB24;
+    c->time_base = {1, 1};
+    c->compression_level = 6;
+    f->format = AV_PIX_FMT_RGB24;
+    f->width = rgb.cols;
+    f->height = rgb.rows;
+    f->data[0] = rgb.data;
+    f->linesize[0] = static_cast<int>(rgb.step[0]);
+    ok = avcodec_open2(c, png, nullptr) >= 0 && avcodec_send_frame(c, f) >= 0 && avcodec_send_frame(c, nullptr) >= 0 &&
+         avcodec_receive_packet(c, p) >= 0;
+    if (ok) out.assign(p->data, p->data + p->size);
+    else error = "the PNG encoder failed";
+  }
+  av_packet_free(&p);
+  av_frame_free(&f);
+  avcodec_free_context(&c);
+  return ok;
+}
+
+}  // namespace
+
 bool write_png(const cv::Mat& image, const std::string& path, std::string& error) {
   if (!make_parent_dirs(path, error)) return false;
+  std::vector<std::uint8_t> bytes;
+  if (!encode_png(image, bytes, error)) return false;
   const std::string tmp = temporary_path(path);
-  bool ok = false;
-  try {
-    ok = cv::imwrite(tmp, image, {cv::IMWRITE_PNG_COMPRESSION, 6});
-  } catch (const cv::Exception& e) {
-    error = std::string("OpenCV: ") + e.what();
+  bool ok;
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    ok = static_cast<bool>(out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())));
+    out.close();
+    ok = ok && !out.fail();
   }
   if (!ok) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
-    if (error.empty()) error = "cannot write the PNG";
+    error = "cannot write " + tmp;
     return false;
   }
   return commit_file(tmp, path, error);

@@ -10,7 +10,7 @@ packages=(
   build-essential cmake pkg-config git
   libbox2d-dev libeigen3-dev libyaml-cpp-dev catch2 libcli11-dev nlohmann-json3-dev libbenchmark-dev libompl-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev ffmpeg
-  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
+  libavcodec-dev libavformat-dev libavutil-dev
   python3 python3-yaml python3-matplotlib python3-jsonschema
   clang-14 libclang-rt-14-dev llvm-14
   ros-core libroscpp-dev libgeometry-msgs-dev libnav-msgs-dev python3-rosmaster
