@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <opencv2/imgproc.hpp>
 
@@ -120,6 +121,53 @@ void draw_circle(cv::Mat& img, const View& view, const Vec2& c, double radius_m,
 void draw_text(cv::Mat& img, const std::string& text, cv::Point origin, double font, const cv::Scalar& colour,
                int weight) {
   cv::putText(img, text, origin, kFont, font, colour, weight, cv::LINE_AA);
+}
+
+void GlyphCache::draw(cv::Mat& img, const std::string& text, cv::Point origin, double font, const cv::Scalar& colour,
+                      int weight) {
+  for (const char ch : text)
+    if (ch < ' ' || ch > '~' || img.type() != CV_8UC3) return draw_text(img, text, origin, font, colour, weight);
+  if (font != font_ || weight != weight_) {
+    for (Glyph& g : glyphs_) g = Glyph{};
+    font_ = font;
+    weight_ = weight;
+  }
+  const long hscale = std::lround(font * 65536.0);  // putText's: 16.16 fixed point per font unit
+  long along = 0;                                    // [1/65536 px]
+  const cv::Rect frame(0, 0, img.cols, img.rows);
+  for (const char ch : text) {
+    Glyph& g = glyphs_[ch - ' '];
+    if (!g.ready) {
+      int baseline = 0;
+      const std::string one(1, ch);
+      g.advance = cv::getTextSize(one, kFont, 1.0, 0, &baseline).width;
+      const int pad = weight + 2 + static_cast<int>(std::ceil(8.0 * font));
+      const int up = static_cast<int>(std::ceil(32.0 * font)) + pad;  // room above the baseline [px]
+      cv::Mat m(2 * up, static_cast<int>(std::ceil(g.advance * font)) + 2 * pad, CV_8UC1, cv::Scalar(0));
+      cv::putText(m, one, {pad, up}, kFont, font, cv::Scalar(255), weight, cv::LINE_AA);
+      const cv::Rect ink = cv::boundingRect(m);
+      g.alpha = m(ink).clone();
+      g.offset = {ink.x - pad, ink.y - up};
+      g.ready = true;
+    }
+    const cv::Point at(origin.x + static_cast<int>((along + 32768) >> 16), origin.y);
+    along += g.advance * hscale;
+    if (g.alpha.empty()) continue;  // a space
+    const cv::Point corner = at + g.offset;
+    const cv::Rect box = cv::Rect(corner, g.alpha.size()) & frame;
+    for (int y = box.y; y < box.y + box.height; ++y) {
+      const std::uint8_t* a = g.alpha.ptr<std::uint8_t>(y - corner.y);
+      std::uint8_t* p = img.ptr<std::uint8_t>(y);
+      for (int x = box.x; x < box.x + box.width; ++x) {
+        const int k = a[x - corner.x];
+        if (k == 0) continue;
+        for (int c = 0; c < 3; ++c) {
+          const int v = p[3 * x + c], d = (static_cast<int>(colour[c]) - v) * k;
+          p[3 * x + c] = static_cast<std::uint8_t>(v + (d + (d >= 0 ? 127 : -127)) / 255);
+        }
+      }
+    }
+  }
 }
 
 cv::Size text_size(const std::string& text, double font, int weight) {

@@ -34,6 +34,27 @@ void draw_circle(cv::Mat& img, const View& view, const Vec2& c, double radius_m,
 /// Text with its baseline-left at `origin` [px], antialiased.
 void draw_text(cv::Mat& img, const std::string& text, cv::Point origin, double font, const cv::Scalar& colour,
                int weight);
+/// draw_text for a line drawn anew in every frame (the heads-up line): each character's
+/// coverage is drawn once per font and blended in where putText would draw it, rounded to the
+/// pixel (putText places characters at fractions of one: they move by at most half a pixel).
+/// A tenth of putText's time for a line of ~90 characters. Not shared between threads.
+class GlyphCache {
+ public:
+  void draw(cv::Mat& img, const std::string& text, cv::Point origin, double font, const cv::Scalar& colour,
+            int weight);
+
+ private:
+  struct Glyph {
+    bool ready{false};
+    cv::Mat alpha;       ///< coverage 0..255 (8-bit, one channel)
+    cv::Point offset;    ///< of alpha's top-left from the character's origin [px]
+    int advance{0};      ///< putText's advance at font scale 1 [font units]
+  };
+  double font_{-1.0};
+  int weight_{-1};
+  Glyph glyphs_[95];  ///< ' ' .. '~'
+};
+
 /// Font scale at most `font` at which `text` is at most `max_width` px wide.
 double fit_font(const std::string& text, double font, int weight, int max_width);
 /// Width and height [px] of `text`.

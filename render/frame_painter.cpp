@@ -20,9 +20,11 @@ constexpr double kTrailStep = 3.0;  ///< the driven path gets a vertex every thi
 
 /// Text centred vertically in `box`, starting `x` px from its left.
 void band_text(cv::Mat& img, const cv::Rect& box, int x, const std::string& text, double font, int weight,
-               const cv::Scalar& colour) {
+               const cv::Scalar& colour, GlyphCache* glyphs = nullptr) {
   const cv::Size ts = text_size(text, font, weight);
-  draw_text(img, text, {box.x + x, box.y + (box.height + ts.height) / 2}, font, colour, weight);
+  const cv::Point at(box.x + x, box.y + (box.height + ts.height) / 2);
+  if (glyphs) glyphs->draw(img, text, at, font, colour, weight);
+  else draw_text(img, text, at, font, colour, weight);
 }
 
 /// An obstacle's predicted centres: dots along them and a ring at the last one.
@@ -326,7 +328,7 @@ void FramePainter::paint_hud(cv::Mat& img, double t, const sim::Frame& f, const 
     room -= ow + pad;
   }
   band_text(img, hud, pad, buf, fit_font(buf, style_.font, style_.font_weight, room), style_.font_weight,
-            colour::hud_text);
+            colour::hud_text, &hud_glyphs_);
 }
 
 void FramePainter::paint_banner(cv::Mat& img, double t, const sim::Frame& f) const {

@@ -10,6 +10,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "render/draw.hpp"
 #include "render/layout.hpp"
 #include "render/style.hpp"
 #include "render/timeline.hpp"
@@ -57,6 +58,7 @@ class FramePainter {
   int trail_upto_{0};      ///< last frame drawn into trail_
   int trail_vertex_{0};    ///< frame of the path's last committed vertex
   int trail_switches_{0};  ///< switch events marked on trail_
+  mutable GlyphCache hud_glyphs_;  ///< the heads-up line's characters, drawn once
 };
 
 }  // namespace ramp::render
