@@ -205,6 +205,8 @@ endif()
 
 # ---- tests: Catch2 v2, one executable per folder, registered with ctest ----
 if(RAMP_BUILD_TESTS)
+  # A test name that matches nothing (CMake cuts a name at ';') would run no test and pass: it fails instead.
+  set(RAMP_CATCH_ARGS --warn NoTests)
   find_package(Catch2 2 REQUIRED)
   include(CTest)
   include(Catch)
@@ -228,14 +230,14 @@ if(RAMP_BUILD_TESTS)
         add_dependencies(ramp_bridge_tests ramp_test_stray_threads)
         # Tests tagged [pair] run sim-ros and the bridge, whose planning thread is busy back to
         # back: one pair at a time, so that two never share the machine's cores.
-        catch_discover_tests(ramp_${area}_tests TEST_SPEC "~[pair]"
+        catch_discover_tests(ramp_${area}_tests TEST_SPEC "~[pair]" EXTRA_ARGS ${RAMP_CATCH_ARGS}
           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
           PROPERTIES ENVIRONMENT "RAMP_BINARY=$<TARGET_FILE:ramp>")
-        catch_discover_tests(ramp_${area}_tests TEST_SPEC "[pair]"
+        catch_discover_tests(ramp_${area}_tests TEST_SPEC "[pair]" EXTRA_ARGS ${RAMP_CATCH_ARGS}
           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
           PROPERTIES ENVIRONMENT "RAMP_BINARY=$<TARGET_FILE:ramp>" RESOURCE_LOCK ramp_bridge_pair)
       else()
-        catch_discover_tests(ramp_${area}_tests
+        catch_discover_tests(ramp_${area}_tests EXTRA_ARGS ${RAMP_CATCH_ARGS}
           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
           PROPERTIES ENVIRONMENT "RAMP_BINARY=$<TARGET_FILE:ramp>")
       endif()
@@ -250,7 +252,7 @@ if(RAMP_BUILD_TESTS)
   add_executable(ramp_scenario_tests tests/main.cpp ${RAMP_SCENARIO_TEST_SRC})
   target_link_libraries(ramp_scenario_tests PRIVATE ramp_scenario nlohmann_json::nlohmann_json Catch2::Catch2)
   target_compile_definitions(ramp_scenario_tests PRIVATE RAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(ramp_scenario_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  catch_discover_tests(ramp_scenario_tests EXTRA_ARGS ${RAMP_CATCH_ARGS} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 # libFuzzer targets on the loader, the --set parser and the generators, clang only: scripts/fuzz.sh builds them
 # in build-fuzz/ (ASan + UBSan) and runs them; RAMP_FUZZ_COVERAGE builds them for llvm-cov instead.

@@ -169,7 +169,7 @@ TEST_CASE("results do not depend on --jobs or on the isolation", "[batch]") {
   CHECK(read_json(d / "j1/summary.json")["batch"]["id"] == read_json(d / "j2/summary.json")["batch"]["id"]);
 }
 
-TEST_CASE("shards merged equal the whole batch; merging refuses other batches and overlaps", "[batch]") {
+TEST_CASE("shards merged equal the whole batch, merging refuses other batches and overlaps", "[batch]") {
   TempDir d;
   REQUIRE(run_ramp("batch " + kScenarios + kShort + " --out " + (d / "whole")).code == 0);
   for (int i = 1; i <= 3; ++i) {
@@ -386,7 +386,7 @@ TEST_CASE("--modes all runs every mode of the build, in the registry's order", "
   CHECK(run_ramp("batch scenarios/empty.yaml --modes all,hybrid --seeds 1-1 --out " + (d / "x")).code == 2);
 }
 
-TEST_CASE("plots are PNG files; when the plotting fails the tables are still written and the exit is 1", "[batch]") {
+TEST_CASE("plots are PNG files, when the plotting fails the tables are still written and the exit is 1", "[batch]") {
   TempDir d;
   const std::string batch = "batch scenarios/empty.yaml --seeds 1-3 --set duration=20 --quiet --out ";
   SECTION("plots") {

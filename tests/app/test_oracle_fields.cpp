@@ -28,7 +28,7 @@ BatchInfo info(std::vector<std::string> modes) {
 
 }  // namespace
 
-TEST_CASE("each run gets the oracle's time and its ratio on the same seed; collisions are avoidable where the oracle "
+TEST_CASE("each run gets the oracle's time and its ratio on the same seed, collisions are avoidable where the oracle "
           "found a way",
           "[batch][oracle]") {
   std::vector<RunRecord> r{record(1, 1, "goal", 10.0, "found"),     record(1, 2, "goal", 12.0, "found"),

@@ -115,7 +115,7 @@ TEST_CASE("ramp validate prints FILE:LINE:COLUMN per problem and exits 2", "[cli
   CHECK(good.code == 0);
 }
 
-TEST_CASE("an override before the scenario takes one value; the scenario stays the scenario", "[cli]") {
+TEST_CASE("an override before the scenario takes one value, the scenario stays the scenario", "[cli]") {
   TempDir d;
   const Result r = run_ramp("run --set duration=2 scenarios/empty.yaml --mode direct --quiet --out " + (d / "run"));
   CHECK(r.code == 3);  // 2 s is too short to reach the goal

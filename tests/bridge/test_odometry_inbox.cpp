@@ -42,7 +42,7 @@ PlanarOdometry at(double x, double y, double yaw, double stamp = 0.0) {
 
 }  // namespace
 
-TEST_CASE("odometry inbox: poses in the world by the start pose; the body's twist kept", "[bridge][inbox]") {
+TEST_CASE("odometry inbox: poses in the world by the start pose, the body's twist kept", "[bridge][inbox]") {
   const sim::Scenario sc = scenario();
   OdometryInbox in(sc, [] { return kNow; });
   CHECK(in.robot().seq == 0);

@@ -136,7 +136,7 @@ TEST_CASE("wall-clock executive: a SimBase is driven to the goal", "[bridge][exe
   CHECK(zero(cmds.back().second));  // the goal stops the base
 }
 
-TEST_CASE("wall-clock executive: stale odometry stops the base at once; fresh odometry resumes",
+TEST_CASE("wall-clock executive: stale odometry stops the base at once, fresh odometry resumes",
           "[bridge][executive][safety]") {
   const sim::Scenario sc = alone();
   FakeBase base;

@@ -115,7 +115,7 @@ Drive drive(Planner& p, const PlannerSetup& s, const std::function<std::vector<O
 #endif  // RAMP_HAVE_OMPL
 }  // namespace
 
-TEST_CASE("the ompl planner is registered; in a build without OMPL it explains", "[planner][ompl]") {
+TEST_CASE("the ompl planner is registered, in a build without OMPL it explains", "[planner][ompl]") {
   const PlannerEntry* e = find_planner("ompl");
   REQUIRE(e != nullptr);
   CHECK_FALSE(e->clairvoyant);
@@ -236,7 +236,7 @@ TEST_CASE("ompl search: a static obstacle on the line, the path goes around it",
   }
 }
 
-TEST_CASE("ompl search: no path while the goal is occupied; a start inside an obstacle is reported", "[planner][ompl]") {
+TEST_CASE("ompl search: no path while the goal is occupied, a start inside an obstacle is reported", "[planner][ompl]") {
   SearchFixture f;
   Trajectory tr;
   // Standing on the goal, wider than the goal tolerance: every goal state collides.
@@ -246,7 +246,7 @@ TEST_CASE("ompl search: no path while the goal is occupied; a start inside an ob
   CHECK(f.run(on_robot, tr) == SearchStatus::invalid_start);
 }
 
-TEST_CASE("ompl search: the same seed gives the same path; another seed another", "[planner][ompl]") {
+TEST_CASE("ompl search: the same seed gives the same path, another seed another", "[planner][ompl]") {
   SearchFixture f;
   std::vector<PredictedObstacle> obs{{disc(0.3), Prediction(at(0.0, 1.75, 1.75, 0.0), PredictionParams{})}};
   const auto knots = [&](std::uint64_t seed) {

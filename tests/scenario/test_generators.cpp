@@ -59,7 +59,7 @@ TEST_CASE("every family: scenes that load, start and goal free and reachable, bo
   }
 }
 
-TEST_CASE("knobs change the scene and name it; the defaults name the family", "[generators]") {
+TEST_CASE("knobs change the scene and name it, the defaults name the family", "[generators]") {
   const gen::Family& crowd = *gen::find_family("crowd");
   const Scenario plain = loads(yaml_of(crowd, 5));
   CHECK(plain.name == "gen-crowd");

@@ -535,7 +535,7 @@ TEST_CASE("script steps: one key each, known, well-formed", "[scenario][errors]"
               "obstacles.0.script: expected a list of steps, got a map");
 }
 
-TEST_CASE("s_motion ranges need min <= max; goto needs points", "[scenario][errors]") {
+TEST_CASE("s_motion ranges need min <= max, goto needs points", "[scenario][errors]") {
   const std::string scripted = kBase + "obstacles:\n  - name: o\n    start: [3, 1, 0]\n    script:\n";
   CHECK_ERROR(only_error(scripted + "      - s_motion: {speed: [0.33, 0.28], rate: [0.6, 0.8], switch: [2, 3], time: 10}\n"),
               "t.yaml", 8, 27, "obstacles.0.script.0.s_motion.speed: min 0.33 is greater than max 0.28");

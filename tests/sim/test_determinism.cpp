@@ -23,7 +23,7 @@ TEST_CASE("golden trace hash of the paper scenario in direct mode", "[determinis
   CHECK(r.summary.trace_hash == "afd698b3de444038");
 }
 
-TEST_CASE("two runs in one process give equal hashes; another seed of an S-motion scenario another", "[determinism]") {
+TEST_CASE("two runs in one process give equal hashes, another seed of an S-motion scenario another", "[determinism]") {
   const Scenario a = load("paper-three-dynamic.yaml", {"planner.mode=direct", "duration=20"});
   const auto r1 = run_scenario(a);
   const auto r2 = run_scenario(a);
