@@ -13,18 +13,40 @@ bool overlaps(const Pose& robot, const PredictedObstacle& o, const Pose& ob, dou
 
 namespace {
 
-constexpr std::size_t kChunk = 8;  ///< samples per broad-phase chunk
+constexpr std::size_t kChunk = 8;       ///< samples per broad-phase chunk
+constexpr std::size_t kGroup = 4 * kChunk;  ///< samples per group of chunks (the first level)
 
-/// Smallest circle around the positions of samples [first, last) (the box's circumcircle).
-void bound(const TrajectoryState* first, const TrajectoryState* last, Vec2& centre, double& radius) {
-  double x0 = first->x, x1 = first->x, y0 = first->y, y1 = first->y;
+/// Bounding box of the positions of samples [first, last).
+struct Box {
+  double x0, x1, y0, y1;
+};
+Box bound(const TrajectoryState* first, const TrajectoryState* last) {
+  Box b{first->x, first->x, first->y, first->y};
   for (const TrajectoryState* s = first + 1; s < last; ++s) {
-    x0 = std::min(x0, s->x), x1 = std::max(x1, s->x);
-    y0 = std::min(y0, s->y), y1 = std::max(y1, s->y);
+    b.x0 = std::min(b.x0, s->x), b.x1 = std::max(b.x1, s->x);
+    b.y0 = std::min(b.y0, s->y), b.y1 = std::max(b.y1, s->y);
   }
-  centre = Vec2(0.5 * (x0 + x1), 0.5 * (y0 + y1));
-  radius = 0.5 * std::hypot(x1 - x0, y1 - y0);
+  return b;
 }
+
+/// Rounding allowance of the broad phase's distance bounds: it keeps what is this close to
+/// its threshold [m].
+constexpr double kSlack = 1e-6;
+
+/// Is point p further than `reach` from c (reach may be +inf)?
+bool beyond(const Vec2& p, const Vec2& c, double reach) {
+  const double r = reach + kSlack;
+  return (p - c).squaredNorm() > r * r;
+}
+
+/// An obstacle still to be checked: until when, from when its margin grows.
+struct Active {
+  std::size_t i;
+  double until;      ///< last time it is checked at [s]
+  double sensed_at;  ///< [s]
+  double radius;     ///< its footprint's circumradius [m]
+  bool standing;
+};
 
 /// The check over samples, with obstacle i's pose at the k-th sample from pose_of(k, i, o, t).
 template <class PoseOf>
@@ -38,31 +60,78 @@ CollisionResult check_samples(SampleRange samples, double t_b, double t_b_standi
   if (obstacles.empty() && !bounded) return r;
   const double goal_r2 = q.goal_radius * q.goal_radius;
   const double cap = std::max(0.0, q.clearance_cap);
+  const PredictionBins* bins = q.bins && q.bins->size() == obstacles.size() ? q.bins : nullptr;
+  const double robot_r = q.robot->radius;
   bool first = true;
   double allowed_out = 0.0;
-  std::vector<std::size_t> near;  // the obstacles that may come within the cap in a chunk
-  near.reserve(obstacles.size());
+  // Scratch kept between calls (no allocation once grown): the obstacles not yet past their
+  // last checked time, those that may come within the cap in a group of chunks, in a chunk.
+  thread_local std::vector<Active> active;
+  thread_local std::vector<const Active*> group, near;
+  active.clear();
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const Prediction& p = obstacles[i].prediction;
+    const bool standing = p.motion() == Prediction::Motion::standing;
+    active.push_back({i, standing ? t_b_standing : std::min(t_b, p.until()), p.sensed_at(),
+                      obstacles[i].footprint.radius, standing});
+  }
+  // Where obstacle o's centre may be over [t0, min(t1, until)], and is it within the cap of
+  // a circle (centre rc, radius rr) of the robot's positions then?
+  const auto may_come_near = [&](const Active& o, double t0, double t1, const Vec2& rc, double rr) {
+    const Prediction& p = obstacles[o.i].prediction;
+    const double a = std::max(t0, o.sensed_at), b = std::max(a, std::min(t1, o.until));
+    Vec2 om;
+    double or_ = 0.0;
+    if (bins) {
+      bins->bound(o.i, a, b, om, or_);
+    } else {  // around the middle, its speed times half the span
+      const Pose pm = p.at(0.5 * (a + b));
+      om = Vec2(pm.x, pm.y);
+      or_ = p.speed() * 0.5 * (b - a);
+    }
+    const double margin = q.margin + q.margin_growth * std::max(0.0, t1 - o.sensed_at);
+    return !beyond(rc, om, rr + or_ + robot_r + o.radius + margin + cap);
+  };
+  const auto circle = [](const Box& b, Vec2& c, double& r) {  // the box's circumcircle
+    c = Vec2(0.5 * (b.x0 + b.x1), 0.5 * (b.y0 + b.y1));
+    r = 0.5 * std::hypot(b.x1 - b.x0, b.y1 - b.y0);
+  };
   for (const TrajectoryState* chunk = samples.begin(); chunk < samples.end(); chunk += kChunk) {
     const TrajectoryState* chunk_end = std::min(chunk + kChunk, samples.end());
-    Vec2 rc;
-    double rr = 0.0;
-    bound(chunk, chunk_end, rc, rr);
+    const Box box = bound(chunk, chunk_end);
     const double t0 = chunk->t, t1 = (chunk_end - 1)->t;
+    if (static_cast<std::size_t>(chunk - samples.begin()) % kGroup == 0) {
+      // A new group of chunks: the obstacles that may come near in it.
+      active.erase(std::remove_if(active.begin(), active.end(), [&](const Active& a) { return t0 > a.until; }),
+                   active.end());
+      group.clear();
+      if (!active.empty()) {
+        const TrajectoryState* group_end = std::min(chunk + kGroup, samples.end());
+        Vec2 gc;
+        double gr = 0.0;
+        circle(bound(chunk, group_end), gc, gr);
+        for (const Active& o : active)
+          if (may_come_near(o, t0, (group_end - 1)->t, gc, gr)) group.push_back(&o);
+      }
+    }
     near.clear();
-    for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      const PredictedObstacle& o = obstacles[i];
-      const bool standing = o.prediction.motion() == Prediction::Motion::standing;
-      const double until = standing ? t_b_standing : std::min(t_b, o.prediction.until());
-      if (t0 > until) continue;
-      // Where its centre may be over [t0, min(t1, until)]: around the middle, its speed times half the span.
-      const double a = std::max(t0, o.prediction.sensed_at()), b = std::min(t1, until);
-      const double tm = 0.5 * (a + std::max(a, b));
-      const Pose om = o.prediction.at(tm);
-      const double or_ = o.prediction.speed() * 0.5 * std::max(0.0, std::max(a, b) - a);
-      const double margin = q.margin + q.margin_growth * std::max(0.0, t1 - o.prediction.sensed_at());
-      const double lower = std::hypot(rc.x() - om.x, rc.y() - om.y) - rr - or_ - q.robot->radius - o.footprint.radius -
-                           margin;
-      if (lower <= cap) near.push_back(i);
+    if (!group.empty()) {
+      Vec2 rc;
+      double rr = 0.0;
+      circle(box, rc, rr);
+      for (const Active* o : group)
+        if (o->until >= t0 && may_come_near(*o, t0, t1, rc, rr)) near.push_back(o);
+    }
+    if (near.empty() && !(bounded && first)) {
+      // Nothing to check here: pass over the chunk unless a sample may be in the goal region
+      // or further out than allowed (the box bounds both, in the same arithmetic).
+      const bool goal = q.goal_radius >= 0.0 &&
+                        Vec2(std::max({0.0, box.x0 - q.goal.x(), q.goal.x() - box.x1}),
+                             std::max({0.0, box.y0 - q.goal.y(), q.goal.y() - box.y1}))
+                                .squaredNorm() <= goal_r2;
+      const bool out = bounded && std::max({q.lo.x() - box.x0, q.lo.y() - box.y0, box.x1 - q.hi.x(),
+                                            box.y1 - q.hi.y()}) > allowed_out + 1e-9;
+      if (!goal && !out) continue;
     }
     for (const TrajectoryState* it = chunk; it < chunk_end; ++it) {
       const TrajectoryState& s = *it;
@@ -80,15 +149,20 @@ CollisionResult check_samples(SampleRange samples, double t_b, double t_b_standi
       }
       const Pose robot{s.x, s.y, s.theta};
       const std::size_t k = static_cast<std::size_t>(it - samples.begin());
-      for (const std::size_t i : near) {
-        const PredictedObstacle& o = obstacles[i];
-        const bool standing = o.prediction.motion() == Prediction::Motion::standing;
-        if (standing ? s.t > t_b_standing : (s.t > t_b || s.t > o.prediction.until())) continue;
-        const Pose ob = pose_of(k, i, o, s.t);
+      for (const Active* a : near) {
+        if (s.t > a->until) continue;
+        const PredictedObstacle& o = obstacles[a->i];
         // The margin grows with the look-ahead up to t_b (an obstacle's motion may change, a
         // standing one may start); a standing obstacle checked beyond t_b keeps the base margin.
-        const double ahead = standing && s.t > t_b ? 0.0 : s.t - o.prediction.sensed_at();
+        const double ahead = a->standing && s.t > t_b ? 0.0 : s.t - a->sensed_at;
         const double margin = q.margin + q.margin_growth * std::max(0.0, ahead);
+        if (bins) {  // no need to evaluate the prediction if it stays beyond the cap here
+          Vec2 c;
+          double rad = 0.0;
+          bins->bound(a->i, s.t, s.t, c, rad);
+          if (beyond(s.position(), c, rad + robot_r + a->radius + margin + cap)) continue;
+        }
+        const Pose ob = pose_of(k, a->i, o, s.t);
         double gap = 0.0;
         if (overlaps(robot, o, ob, margin, q, gap)) {
           r.time = s.t;
@@ -114,6 +188,29 @@ CollisionResult check_collisions(SampleRange samples, double t_b, double t_b_sta
                                  const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q) {
   return check_samples(samples, t_b, t_b_standing, obstacles, q,
                        [](std::size_t, std::size_t, const PredictedObstacle& o, double t) { return o.prediction.at(t); });
+}
+
+void PredictionBins::fill(const std::vector<PredictedObstacle>& obstacles, double width) {
+  width_ = width > 0.0 ? width : 0.1;
+  inv_width_ = 1.0 / width_;
+  obs_.clear();
+  centres_.clear();
+  times_.clear();
+  for (const PredictedObstacle& o : obstacles) {
+    const Prediction& p = o.prediction;
+    Bins b;
+    b.t0 = p.sensed_at();
+    b.speed = p.speed();
+    b.first = centres_.size();
+    // One bin for what stands (it stays where it is); else bins up to the horizon.
+    b.n = b.speed > 0.0 ? static_cast<std::size_t>(std::max(1.0, std::ceil((p.until() - b.t0) / width_))) : 1;
+    for (std::size_t k = 0; k < b.n; ++k) {
+      const double t = b.t0 + (static_cast<double>(k) + 0.5) * width_;
+      times_.push_back(t);
+      centres_.push_back(p.centre_at(t));
+    }
+    obs_.push_back(b);
+  }
 }
 
 void PredictedPoses::fill(const std::vector<PredictedObstacle>& obstacles, const std::vector<double>& times) {

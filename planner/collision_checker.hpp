@@ -2,6 +2,8 @@
 // Collision checking of a robot trajectory against the obstacles' predicted trajectories over
 // the same times (paper Sec. III-C), sample by sample, stopping at the first collision.
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -17,6 +19,8 @@ struct PredictedObstacle {
   Prediction prediction;
 };
 
+class PredictionBins;
+
 struct CollisionQuery {
   const Footprint* robot{nullptr};
   double margin{0.0};         ///< distance that still counts as a collision [m]
@@ -31,6 +35,40 @@ struct CollisionQuery {
   /// Gaps above this need not be measured exactly (the caller's clearance cost ignores them): a
   /// broad phase skips obstacles that stay further away. 0: only collisions matter [m].
   double clearance_cap{std::numeric_limits<double>::infinity()};
+  /// Optional, filled from the obstacles the query is checked against (ignored when its count
+  /// differs): the broad phase then bounds the obstacles from it instead of evaluating their
+  /// predictions, and skips samples at which an obstacle stays further than the cap.
+  const PredictionBins* bins{nullptr};
+};
+
+/// Where each obstacle's predicted centre may be, for the broad phase: its centre at the middle
+/// of each bin of `width` seconds from its sensing to its prediction's horizon. Over [a, b] the
+/// centre stays within speed * max(|a - tc|, |b - tc|) of the centre at any time tc (it moves at
+/// most that fast). Fill once per sensing cycle, check many trajectories with it.
+class PredictionBins {
+ public:
+  void fill(const std::vector<PredictedObstacle>& obstacles, double width = 0.1);
+  std::size_t size() const { return obs_.size(); }
+  /// A circle that holds obstacle i's predicted centre at every time of [a, b] (a <= b) [m].
+  void bound(std::size_t i, double a, double b, Vec2& centre, double& radius) const {
+    const Bins& o = obs_[i];
+    const double k = std::floor((0.5 * (a + b) - o.t0) * inv_width_);
+    const double last = static_cast<double>(o.n - 1);
+    const std::size_t j = o.first + (k <= 0.0 ? 0 : k >= last ? o.n - 1 : static_cast<std::size_t>(k));
+    centre = centres_[j];
+    radius = o.speed * std::max(std::abs(a - times_[j]), std::abs(b - times_[j]));
+  }
+
+ private:
+  struct Bins {
+    double t0{0.0};     ///< sensing time [s]
+    double speed{0.0};  ///< [m/s]
+    std::size_t first{0}, n{0};
+  };
+  double width_{0.1}, inv_width_{10.0};
+  std::vector<Bins> obs_;
+  std::vector<Vec2> centres_;  ///< obstacle i's k-th: at times_[first + k]
+  std::vector<double> times_;  ///< t0 + (k + 1/2) width
 };
 
 /// The robot at pose `robot` against obstacle o at pose `ob`, closer than `margin` [m] (q.exact:
@@ -52,7 +90,10 @@ struct CollisionResult {
 /// Obstacles predicted to stand are checked up to t_b_standing (>= t_b) and beyond their
 /// prediction horizon: what stands still is where the robot will find it.
 /// Broad phase: the samples are taken in chunks; an obstacle whose predicted motion over a chunk
-/// stays further than the clearance cap from the robot's samples in it is not checked there.
+/// stays further than the clearance cap from the robot's samples in it is not checked there
+/// (with q.bins, nor at a sample it stays that far from); a chunk with no obstacle left, the goal
+/// and the world's edge out of reach, is passed over whole. Exact: the same first collision,
+/// and the same clearance up to the cap.
 CollisionResult check_collisions(const Trajectory& traj, double t_a, double t_b, double t_b_standing,
                                  const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q);
 

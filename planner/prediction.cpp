@@ -11,19 +11,24 @@ Prediction::Prediction(const BodyState& s, const PredictionParams& p)
   else motion_ = Motion::rotation;
 }
 
-Pose Prediction::at(double t) const {
+Vec2 Prediction::centre_at(double t) const {
   const double dt = t > t0_ ? t - t0_ : 0.0;
   switch (motion_) {
-    case Motion::standing: return {x0_, y0_, wrap_angle(th0_ + w_ * dt)};
-    case Motion::translation:
-      return {x0_ + v_ * dt * std::cos(th0_), y0_ + v_ * dt * std::sin(th0_), th0_};
+    case Motion::standing: return {x0_, y0_};
+    case Motion::translation: return {x0_ + v_ * dt * std::cos(th0_), y0_ + v_ * dt * std::sin(th0_)};
     case Motion::rotation: {
       const double r = v_ / w_;
       const double th = th0_ + w_ * dt;
-      return {x0_ + r * (std::sin(th) - std::sin(th0_)), y0_ - r * (std::cos(th) - std::cos(th0_)), wrap_angle(th)};
+      return {x0_ + r * (std::sin(th) - std::sin(th0_)), y0_ - r * (std::cos(th) - std::cos(th0_))};
     }
   }
-  return {x0_, y0_, th0_};
+  return {x0_, y0_};
+}
+
+Pose Prediction::at(double t) const {
+  const double dt = t > t0_ ? t - t0_ : 0.0;
+  const Vec2 c = centre_at(t);
+  return {c.x(), c.y(), motion_ == Motion::translation ? th0_ : wrap_angle(th0_ + w_ * dt)};
 }
 
 std::vector<Vec2> predicted_centres(const Prediction& p, double t, double horizon, double step) {

@@ -27,6 +27,8 @@ class Prediction {
 
   /// Predicted pose at time t (t before the sensing time returns the sensed pose).
   Pose at(double t) const;
+  /// The position of at(t) alone, the same numbers (no heading: no angle wrapping) [m].
+  Vec2 centre_at(double t) const;
   Motion motion() const { return motion_; }
   /// Time of the sensing it was made from [s].
   double sensed_at() const { return t0_; }

@@ -71,6 +71,33 @@ void Segment::eval(double t, int& phase, TrajectoryState& s) const {
   s.t = t;
 }
 
+void Segment::eval_position(double t, int& phase, TrajectoryState& s) const {
+  t = std::clamp(t, t_begin, t_end);
+  const ProfileSample q = profile.sample(t - t_ref, phase);
+  switch (type) {
+    case SegmentType::straight:
+      s.x = origin.x() + dir.x() * q.p;
+      s.y = origin.y() + dir.y() * q.p;
+      break;
+    case SegmentType::rotate:
+      s.x = origin.x();
+      s.y = origin.y();
+      break;
+    case SegmentType::bezier: {
+      const Vec2 p = curve.position(std::clamp(q.p, 0.0, 1.0));
+      s.x = p.x();
+      s.y = p.y();
+      break;
+    }
+    case SegmentType::arc: {
+      const double th = theta0 + curvature * q.p;
+      s.x = origin.x() + std::sin(th) / curvature;
+      s.y = origin.y() - std::cos(th) / curvature;
+      break;
+    }
+  }
+}
+
 void Trajectory::reset(const TrajectoryState& start) {
   start_ = start;
   end_time_ = start.t;
@@ -158,8 +185,13 @@ TrajectoryState Trajectory::state_at(double t) const {
 
 void Trajectory::finish(double dt) {
   dt_ = dt > 0.0 ? dt : 0.1;
+  sample(false);
+}
+
+void Trajectory::sample(bool positions_only) {
   const double t0 = start_.t, dur = duration();
   const long n = static_cast<long>(std::floor(dur / dt_ + 1e-9));
+  const std::size_t had = samples_.size();
   samples_.resize(static_cast<std::size_t>(n) + 2);  // no allocation once the capacity is there
   std::size_t m = 0, i = 0;
   int phase = 0;
@@ -173,7 +205,8 @@ void Trajectory::finish(double dt) {
       ++i;
       phase = 0;
     }
-    segments_[i].eval(t, phase, samples_[m++]);
+    if (positions_only && m < had) segments_[i].eval_position(t, phase, samples_[m++]);
+    else segments_[i].eval(t, phase, samples_[m++]);
   }
   if (t0 + static_cast<double>(n) * dt_ < end_time_ - 1e-9 * (1.0 + std::abs(end_time_)))
     samples_[m++] = state_at(end_time_);
@@ -190,7 +223,8 @@ void Trajectory::translate(const Vec2& d) {
     s.curve.x2 += d;
   }
   for (Vec2& k : knots_) k += d;
-  if (!samples_.empty()) finish(dt_);  // re-sampled, so samples stay exactly state_at
+  // Re-sampled, so samples stay exactly state_at; only positions change.
+  if (!samples_.empty()) sample(true);
 }
 
 SampleRange Trajectory::samples_between(double t_a, double t_b) const {

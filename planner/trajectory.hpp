@@ -42,6 +42,9 @@ struct Segment {
   TrajectoryState state_at(double t) const;
   /// The same into out, with the profile's phase hint (for increasing times, see Profile1D).
   void eval(double t, int& phase, TrajectoryState& out) const;
+  /// Only out's position (x, y) as eval() computes it, the same numbers; the rest of out is left
+  /// as it is (what a translation leaves unchanged).
+  void eval_position(double t, int& phase, TrajectoryState& out) const;
 };
 
 /// A contiguous run of samples (pointer range).
@@ -102,6 +105,8 @@ class Trajectory {
 
  private:
   Segment& push(SegmentType type, double duration);
+  /// finish()'s sampling at dt_; positions_only: only the positions of the samples there are.
+  void sample(bool positions_only);
 
   TrajectoryState start_;
   double end_time_{0.0};

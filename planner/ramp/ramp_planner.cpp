@@ -61,6 +61,7 @@ class RampPlanner::Impl {
     query.exact = p.collision.exact_footprints;
     // Gaps the clearance cost ignores need not be measured (the broad phase skips them).
     query.clearance_cap = p.cost.clearance_weight > 0.0 ? p.cost.clearance_distance : 0.0;
+    query.bins = &bins;  // filled at each sensing cycle with the obstacles
     // The centre stays a footprint's radius, the safety margin and the edge clearance inside
     // the free space around the region: inside walls, that far from them.
     const double m = t.region_margin - r.footprint.radius - p.collision.safety_margin - p.collision.edge_clearance;
@@ -88,6 +89,7 @@ class RampPlanner::Impl {
   double t_pause{0.0};                  ///< when the current pause began [s]
   BodyState odom;                       ///< latest odometry
   std::vector<PredictedObstacle> obstacles;
+  PredictionBins bins;                  ///< the obstacles' predictions binned for the broad phase
 
   std::vector<Member> pop;
   std::uint64_t next_id{1};
@@ -526,6 +528,7 @@ Status RampPlanner::sense(double t, const std::vector<ObstacleObservation>& obst
   ++m.stats.sensing_cycles;
   m.obstacles.clear();
   for (const auto& o : obstacles) m.obstacles.push_back({o.footprint, Prediction(o.state, m.params.prediction)});
+  m.bins.fill(m.obstacles, m.params.trajectory.dt);
   if (!m.started || m.at_goal || !m.has_exec) return Status::ok;
 
   m.evaluate_all(t);

@@ -3,10 +3,13 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "planner/collision_checker.hpp"
 #include "planner/population.hpp"
+#include "planner/rng.hpp"
 
 using namespace ramp;
 using namespace ramp::planner;
@@ -162,5 +165,153 @@ TEST_CASE("samples checked directly, or against a table of predicted poses, find
     CHECK(a.clearance == b.clearance);
     CHECK(a.time == c.time);
     CHECK(a.clearance == c.clearance);
+  }
+}
+
+namespace {
+/// The check as first_collision() and check_collisions() define it, sample by sample and
+/// obstacle by obstacle, with no broad phase: the reference the broad phase must agree with.
+CollisionResult reference_check(const Trajectory& tr, double t_a, double t_b, double t_b_standing,
+                                const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q) {
+  CollisionResult r;
+  t_b_standing = std::max(t_b, t_b_standing);
+  bool first = true;
+  double allowed_out = 0.0;
+  for (const TrajectoryState& s : tr.samples_between(t_a, t_b_standing)) {
+    if (q.goal_radius >= 0.0 && (s.position() - q.goal).squaredNorm() <= q.goal_radius * q.goal_radius) return r;
+    const double out = std::max({q.lo.x() - s.x, q.lo.y() - s.y, s.x - q.hi.x(), s.y - q.hi.y()});
+    if (first) allowed_out = std::max(0.0, out);
+    first = false;
+    if (out > allowed_out + 1e-9) {
+      r.time = s.t;
+      return r;
+    }
+    for (const PredictedObstacle& o : obstacles) {
+      const bool standing = o.prediction.motion() == Prediction::Motion::standing;
+      if (standing ? s.t > t_b_standing : (s.t > t_b || s.t > o.prediction.until())) continue;
+      const double ahead = standing && s.t > t_b ? 0.0 : s.t - o.prediction.sensed_at();
+      double gap = 0.0;
+      if (overlaps({s.x, s.y, s.theta}, o, o.prediction.at(s.t), q.margin + q.margin_growth * std::max(0.0, ahead), q,
+                   gap)) {
+        r.time = s.t;
+        return r;
+      }
+      r.clearance = std::min(r.clearance, gap);
+    }
+  }
+  return r;
+}
+
+/// A random trajectory of straight pieces and arcs from (x, y) at t0, at most 12 s.
+Trajectory random_trajectory(Rng& rng, double t0) {
+  TrajectoryState s;
+  s.t = t0;
+  s.x = rng.uniform(0.0, 2.0);
+  s.y = rng.uniform(0.0, 2.0);
+  s.theta = rng.uniform(-kPi, kPi);
+  Trajectory tr;
+  tr.reset(s);
+  const int pieces = 1 + static_cast<int>(rng.below(4));
+  for (int i = 0; i < pieces; ++i) {
+    const TrajectoryState e = tr.end_state();
+    Profile1D p;
+    p.reset(0.0, rng.uniform(0.05, 0.5));
+    p.add_phase(rng.uniform(0.3, 3.0), rng.uniform(-0.05, 0.1));
+    if (rng.below(2) == 0) tr.add_straight(e.position(), Vec2(std::cos(e.theta), std::sin(e.theta)), p);
+    else tr.add_arc(e.position(), e.theta, rng.uniform(0.3, 2.0) * (rng.below(2) == 0 ? 1.0 : -1.0), p);
+  }
+  tr.finish(0.1);
+  return tr;
+}
+}  // namespace
+
+TEST_CASE("the broad phase never disagrees with the check of every sample against every obstacle", "[collision]") {
+  Rng rng(20261220);
+  Footprint square;
+  square.vertices = {Vec2(-0.15, -0.1), Vec2(0.15, -0.1), Vec2(0.15, 0.1), Vec2(-0.15, 0.1)};
+  square.radius = std::hypot(0.15, 0.1);
+  int collisions = 0, close = 0;
+  for (int run = 0; run < 3000; ++run) {
+    const double t0 = rng.uniform(0.0, 2.0);
+    const Trajectory tr = random_trajectory(rng, t0);
+    const Footprint robot = rng.below(2) == 0 ? circle_robot() : square;
+    std::vector<PredictedObstacle> obs;
+    const int n = static_cast<int>(rng.below(12));
+    for (int i = 0; i < n; ++i) {
+      // Near a point of the trajectory, standing, slow, straight or turning, sensed a while ago.
+      const TrajectoryState near = tr.state_at(rng.uniform(tr.start_time(), tr.end_time()));
+      BodyState b;
+      b.t = t0 - rng.uniform(0.0, 1.0);
+      b.pose = {near.x + rng.uniform(-1.5, 1.5), near.y + rng.uniform(-1.5, 1.5), rng.uniform(-kPi, kPi)};
+      const int kind = static_cast<int>(rng.below(4));
+      b.v = kind == 0 ? 0.0 : kind == 1 ? 0.005 : rng.uniform(-0.6, 0.6);
+      b.w = kind == 3 ? rng.uniform(-1.5, 1.5) : rng.uniform(-0.05, 0.05);
+      PredictedObstacle o;
+      if (rng.below(3) == 0) o.footprint = square;
+      else o.footprint.circle = true, o.footprint.radius = rng.uniform(0.05, 0.4);
+      PredictionParams pp;
+      pp.horizon = rng.uniform(1.0, 6.0);
+      o.prediction = Prediction(b, pp);
+      obs.push_back(o);
+    }
+    CollisionQuery q;
+    q.robot = &robot;
+    q.margin = rng.uniform(0.0, 0.1);
+    q.margin_growth = rng.below(2) == 0 ? 0.0 : rng.uniform(0.0, 0.1);
+    q.exact = rng.below(2) == 0;
+    const double caps[] = {0.0, 0.1, 0.3, 1.0, std::numeric_limits<double>::infinity()};
+    q.clearance_cap = caps[rng.below(5)];
+    if (rng.below(2) == 0) {
+      q.goal = tr.state_at(rng.uniform(tr.start_time(), tr.end_time() + 2.0)).position();
+      q.goal_radius = rng.uniform(0.05, 0.3);
+    }
+    if (rng.below(2) == 0) {
+      q.lo = Vec2(rng.uniform(-3.0, 0.5), rng.uniform(-3.0, 0.5));
+      q.hi = Vec2(rng.uniform(1.5, 5.0), rng.uniform(1.5, 5.0));
+    }
+    PredictionBins bins;
+    bins.fill(obs, rng.uniform(0.05, 0.6));
+    const double t_a = t0 + rng.uniform(0.0, 1.0), t_b = t_a + rng.uniform(0.0, 6.0);
+    const double t_b_standing = t_b + rng.uniform(0.0, 6.0);
+    const CollisionResult want = reference_check(tr, t_a, t_b, t_b_standing, obs, q);
+    const CollisionResult plain = check_collisions(tr, t_a, t_b, t_b_standing, obs, q);
+    q.bins = &bins;
+    const CollisionResult binned = check_collisions(tr, t_a, t_b, t_b_standing, obs, q);
+    collisions += std::isfinite(want.time) ? 1 : 0;
+    close += want.clearance <= q.clearance_cap ? 1 : 0;
+    INFO("run " << run);
+    for (const CollisionResult& got : {plain, binned}) {
+      REQUIRE(got.time == want.time);  // the same first collision (or none)
+      if (want.clearance <= q.clearance_cap) REQUIRE(got.clearance == want.clearance);
+      else REQUIRE(got.clearance > q.clearance_cap);
+    }
+  }
+  // The cases exercise both outcomes.
+  CHECK(collisions > 300);
+  CHECK(close > 300);
+}
+
+TEST_CASE("binned predictions hold the predicted centre over any interval", "[collision]") {
+  Rng rng(7);
+  for (int run = 0; run < 2000; ++run) {
+    BodyState b;
+    b.t = rng.uniform(0.0, 10.0);
+    b.pose = {rng.uniform(-5.0, 5.0), rng.uniform(-5.0, 5.0), rng.uniform(-kPi, kPi)};
+    b.v = rng.below(4) == 0 ? 0.0 : rng.uniform(-1.0, 1.0);
+    b.w = rng.below(3) == 0 ? 0.0 : rng.uniform(-2.0, 2.0);
+    PredictedObstacle o;
+    o.prediction = Prediction(b, PredictionParams{});
+    PredictionBins bins;
+    bins.fill({o}, rng.uniform(0.05, 1.0));
+    const double a = b.t + rng.uniform(-1.0, 7.0), c = a + rng.uniform(0.0, 3.0);
+    Vec2 centre;
+    double radius = 0.0;
+    bins.bound(0, a, c, centre, radius);
+    for (int k = 0; k <= 20; ++k) {
+      const double t = a + (c - a) * k / 20.0;
+      CHECK((o.prediction.centre_at(t) - centre).norm() <= radius + 1e-9);
+      CHECK(o.prediction.centre_at(t).x() == o.prediction.at(t).x);
+      CHECK(o.prediction.centre_at(t).y() == o.prediction.at(t).y);
+    }
   }
 }
