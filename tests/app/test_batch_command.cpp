@@ -333,8 +333,14 @@ TEST_CASE("a run that fails, crashes or hangs is recorded and the batch goes on"
     INFO(r.err);
     REQUIRE(r.code == 0);
     CHECK(r.out.find("3 runs failed") != std::string::npos);
-    // Two workers, then one for the crashed run and one for the hung run: four, each measured.
-    CHECK(r.out.find("batch: 4 worker processes started, the largest resident memory of one ") != std::string::npos);
+    // Two workers, then one in place of the crashed one, and one in place of the hung one if
+    // a run was still left to give it: three or four, each measured.
+    INFO(r.out);
+    const std::size_t at = r.out.find(" worker processes started, the largest resident memory of one ");
+    REQUIRE(at != std::string::npos);
+    const int started = std::atoi(r.out.c_str() + r.out.rfind("batch: ", at) + 7);
+    CHECK((started == 3 || started == 4));
+    CHECK(std::atof(r.out.c_str() + r.out.find("of one ", at) + 7) > 1.0);  // [MiB]
     const Csv csv = read_csv(d / "b/runs.csv");
     REQUIRE(csv.rows.size() == 5);
     CHECK(csv.at(1, "outcome") == "error");
@@ -370,7 +376,7 @@ TEST_CASE("a run that fails, crashes or hangs is recorded and the batch goes on"
   }
 }
 
-TEST_CASE("--modes all runs every mode of the build, in the registry's order", "[batch]") {
+TEST_CASE("a batch of the modes `all` runs every mode of the build, in the registry's order", "[batch]") {
   TempDir d;
   const Result r = run_ramp("batch scenarios/empty.yaml --modes all --seeds 1-1 --set duration=3 --no-plots --out " +
                             (d / "all"));

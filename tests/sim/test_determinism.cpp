@@ -44,9 +44,9 @@ TEST_CASE("golden trace hash of the paper scenario with the RAMP-H planner", "[d
 
 TEST_CASE("golden trace hash of the tuned profile", "[determinism]") {
   const auto r = run_scenario(load("paper-three-dynamic.yaml", {"planner.profile=tuned"}));
-  CHECK(r.summary.trace_hash == "c58a4c948b9a68cc");
+  CHECK(r.summary.trace_hash == "ed35b888c9c35c26");
   const auto h = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=holonomic", "planner.profile=tuned"}));
-  CHECK(h.summary.trace_hash == "072dff35ef2bcef9");
+  CHECK(h.summary.trace_hash == "483d6696645a04e3");
 }
 
 TEST_CASE("a profile sets its keys unless a key is given later", "[determinism]") {
@@ -54,7 +54,11 @@ TEST_CASE("a profile sets its keys unless a key is given later", "[determinism]"
   const auto tuned = load("paper-three-dynamic.yaml", {"planner.profile=tuned"});
   CHECK(tuned.planner.population == 32);
   CHECK(tuned.planner.modify.children_per_cycle == 40);
-  CHECK(tuned.planner.collision.margin_growth == 0.1);  // shared with dwa: not the profile's
+  CHECK(tuned.planner.collision.margin_growth == 0.05);
+  // A profile is RAMP-H's: in another mode it sets nothing (dwa keeps its margin_growth 0.1).
+  const auto dwa = load("paper-three-dynamic.yaml", {"planner.mode=dwa", "planner.profile=tuned"});
+  CHECK(dwa.planner.collision.margin_growth == 0.1);
+  CHECK(dwa.planner.population == 3);
   const auto later = load("paper-three-dynamic.yaml", {"planner.profile=tuned", "planner.population=7"});
   CHECK(later.planner.population == 7);
   CHECK(later.planner.modify.children_per_cycle == 40);
