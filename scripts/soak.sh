@@ -9,6 +9,8 @@
 #   - no worker left behind: nothing of the batch's process group is alive after it exits.
 # It prints the runs, the wall time, the largest resident memory of a worker and the outcomes
 # per family and mode, and writes them to OUT/soak.txt beside the batch's own outputs.
+# The oracle's search is bounded at ORACLE_EXPANSIONS nodes (default 100,000, as in
+# scripts/families.sh): a full search of the 12 m warehouse takes up to minutes a seed.
 #   scripts/soak.sh
 #   RUNS=720 OUT=/tmp/soak scripts/soak.sh
 # Build first (scripts/setup.sh).
@@ -18,6 +20,7 @@ cd "$(dirname "$0")/.."
 ramp="${RAMP:-build/ramp}"
 total="${RUNS:-10000}"
 out="${OUT:-$(mktemp -d)/soak}"
+expansions="${ORACLE_EXPANSIONS:-100000}"
 
 mapfile -t families < <("$ramp" generate --list | sed -n 's/^\([a-z_-]*\): .*/\1/p')
 # How many modes this build has: a one-seed probe of the first family in all of them.
@@ -33,7 +36,8 @@ echo "soak: ${#families[@]} families (${families[*]}) x $nmodes modes x $seeds s
 load="$(cut -d' ' -f1-3 /proc/loadavg)"
 start=$(date +%s.%N)
 set +e
-setsid "$ramp" batch "${specs[@]}" --modes all --runs "$seeds" --out "$out" --no-plots > "$out.log" 2>&1 &
+setsid "$ramp" batch "${specs[@]}" --modes all --runs "$seeds" --set "planner.oracle.max_expansions=$expansions" \
+  --out "$out" --no-plots > "$out.log" 2>&1 &
 batch=$!
 wait "$batch"
 status=$?
