@@ -64,7 +64,8 @@ TEST_CASE("hostile: a file with every condition at its default runs bit for bit 
 }
 
 TEST_CASE("hostile.dropout: lost sensing cycles are not given to the planner, the first never is", "[hostile]") {
-  Plant all(text(kMover, {"hostile.dropout=1"}));
+  const Scenario dropped = text(kMover, {"hostile.dropout=1"});
+  Plant all(dropped);
   std::vector<planner::ObstacleObservation> out;
   CHECK(all.sense(out));  // t = 0
   CHECK(out.size() == 2);
@@ -96,7 +97,8 @@ TEST_CASE("hostile.dropout: lost sensing cycles are not given to the planner, th
 
 TEST_CASE("hostile.latency: the planner receives the states of `latency` ago, stamped then", "[hostile]") {
   const double latency = 0.3;  // 30 steps
-  Plant p(text(kMover, {"hostile.latency=0.3"}));
+  const Scenario late = text(kMover, {"hostile.latency=0.3"});
+  Plant p(late);
   std::map<long, std::vector<planner::ObstacleObservation>> truth;  // by step
   std::vector<planner::ObstacleObservation> now, got;
   p.observe(now);
@@ -123,7 +125,8 @@ TEST_CASE("hostile.latency: the planner receives the states of `latency` ago, st
 TEST_CASE("hostile.noise: received states are noisy with the given spread, ground truth is not", "[hostile]") {
   const Scenario sc = text(kMover, {"hostile.noise.position=0.05", "hostile.noise.heading=0.1",
                                     "hostile.noise.speed=0.02", "hostile.noise.turn_rate=0.2"});
-  Plant p(sc), q(text(kMover));
+  const Scenario plain = text(kMover);
+  Plant p(sc), q(plain);
   std::vector<planner::ObstacleObservation> truth, got;
   double sx = 0, sxx = 0, sv = 0, svv = 0, sth = 0, sw = 0;
   int n = 0;
@@ -215,7 +218,8 @@ TEST_CASE("hostile.halts and reversals: visible in the obstacle's ground-truth t
 TEST_CASE("hostile.odometry_jump: the odometry jumps at `at` and stays off, the robot does not", "[hostile]") {
   const Scenario sc = text(kMover, {"hostile.odometry_jump.at=2", "hostile.odometry_jump.dx=0.3",
                                     "hostile.odometry_jump.dy=-0.2", "hostile.odometry_jump.dtheta=0.1"});
-  Plant p(sc), q(text(kMover));
+  const Scenario plain = text(kMover);
+  Plant p(sc), q(plain);
   const Twist cmd{0.2, 0.1};
   bool seen = false;
   drive(p, 6.0, cmd, [&] {
