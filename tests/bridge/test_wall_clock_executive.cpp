@@ -298,7 +298,10 @@ TEST_CASE("SimBase publishes the obstacles under the scenario's hostile conditio
     sim::RunSummary summary;
     std::thread world([&] { summary = sim.run(stop); });
     sim.send(Twist{});
-    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    // Until the world has run 0.6 s by its own odometry stamps (no wall-clock assumption).
+    REQUIRE(eventually([&] { return sim.robot().seq > 0; }, 10.0));
+    const double t0 = sim.robot().state.t;
+    REQUIRE(eventually([&] { return sim.robot().state.t - t0 > 0.6; }, 10.0));
     stop.request("test");
     world.join();
     CHECK(summary.sim_time > 0.5);
