@@ -13,28 +13,29 @@ namespace {
 
 using namespace detail;
 
-/// Straight from -> X0, corner at k1 (lambda search), straight X2 -> k2 ending at rest, entered at
-/// speed v along from -> k1. Appended on success.
-bool append_corner_run(Trajectory& out, const Vec2& from, double v, const Vec2& k1, const Vec2& k2,
+/// Straight from -> X0, corner at k[i1] (lambda search), straight X2 -> k[i2] ending at rest (or
+/// the curved run on, see plan_run_end), the holonomic remainder; entered at speed v along
+/// from -> k[i1]. Appended on success.
+bool append_corner_run(Trajectory& out, const Vec2& from, double v, const Knots& k, std::size_t i1, std::size_t i2,
                        const Limits& limits, const TrajectoryParams& prm, SpeedChain& chain) {
   const int last = last_lambda_try(prm);
   if (last < 0) return false;
   // The largest legs first: if even they are too tight, no lambda is feasible.
-  if (!corner_may_fit(check_curve(place_corner(from, k1, k2, lambda_at(prm, last)), limits, prm.slow_curves),
+  if (!corner_may_fit(check_curve(place_corner(from, k[i1], k[i2], lambda_at(prm, last)), limits, prm.slow_curves),
                       limits, prm.slow_curves))
     return false;
   for (int i = 0; i <= last; ++i) {
     const double lambda = lambda_at(prm, i);
     if (!(lambda > 0.0 && lambda < 1.0)) continue;
-    const BezierCurve c = place_corner(from, k1, k2, lambda);
+    const BezierCurve c = place_corner(from, k[i1], k[i2], lambda);
     const CurveCheck kc = check_curve(c, limits, prm.slow_curves);
     if (!kc.feasible) continue;
     chain.clear();
     chain.add_straight(from, c.x0);
     chain.add_curve(c, kc);
-    chain.add_straight(c.x2, k2);
-    if (chain.plan(v, 0.0, limits)) {
-      chain.append_to(out, limits);
+    RunEnd end;
+    if (plan_run_end(chain, c.x2, k, i1, i2, v, limits, prm, end)) {
+      append_run(out, chain, k, end, limits, prm);
       return true;
     }
   }
@@ -58,10 +59,7 @@ BuildStatus append_matched(Trajectory& out, const Vec2& pos, double v, const Kno
     append_straight_to_rest(out, pos, v, k[i1], limits);
     return BuildStatus::ok;
   }
-  if (append_corner_run(out, pos, v, k[i1], k[i2], limits, prm, chain)) {
-    append_holonomic(out, k[i2], heading_of(k[i2] - k[i1]), 0.0, k, i2 + 1, limits, prm);
-    return BuildStatus::ok;
-  }
+  if (append_corner_run(out, pos, v, k, i1, i2, limits, prm, chain)) return BuildStatus::ok;
   append_straight_to_rest(out, pos, v, k[i1], limits);  // no feasible corner: stop and turn at K1
   append_holonomic(out, k[i1], heading_of(k[i1] - pos), 0.0, k, i2, limits, prm);
   return BuildStatus::stop_at_knot;
@@ -114,10 +112,9 @@ bool append_transition(Trajectory& out, const Vec2& pos, double theta, double v,
       chain.add_curve(cs, ks);
       chain.add_straight(cs.x2, c.x0);
       chain.add_curve(c, kc);
-      chain.add_straight(c.x2, k[i2]);
-      if (!chain.plan(v, 0.0, limits)) continue;
-      chain.append_to(out, limits);
-      append_holonomic(out, k[i2], heading_of(k[i2] - k[i1]), 0.0, k, i2 + 1, limits, prm);
+      RunEnd end;
+      if (!plan_run_end(chain, c.x2, k, i1, i2, v, limits, prm, end)) continue;
+      append_run(out, chain, k, end, limits, prm);
       return true;
     }
   }

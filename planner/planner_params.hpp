@@ -185,6 +185,8 @@ void for_each_param(P& p, F&& f) {
     p.trajectory.transition_lambda);
   f(ParamInfo{"slow_curves", "", "drive tight curves slower (w <= w_max) instead of rejecting them", 0, 1},
     p.trajectory.slow_curves);
+  f(ParamInfo{"curve_every_knot", "", "curve through every knot where a corner fits, not only the first (hybrid)", 0, 1},
+    p.trajectory.curve_every_knot);
   f(ParamInfo{"heading_tolerance", "rad", "headings closer than this need no transition", 0, pi},
     p.trajectory.heading_tolerance);
   // tracking controller

@@ -20,6 +20,8 @@ class SpeedChain {
   static constexpr int kMaxPieces = 32;
 
   void clear() { n_ = 0; }
+  /// Keep the first n pieces (n <= size()).
+  void truncate(int n) { n_ = n < n_ ? n : n_; }
   int size() const { return n_; }
   /// Straight from a to b (zero length allowed: it only passes the speed on). False when full.
   bool add_straight(const Vec2& a, const Vec2& b);

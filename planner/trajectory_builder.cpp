@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "planner/speed_chain.hpp"
 #include "planner/trajectory_builder_detail.hpp"
 
 namespace ramp::planner {
@@ -146,5 +147,60 @@ BuildStatus build_holonomic(const Path& path, const TrajectoryState& start, cons
   out.finish(params.dt);
   return BuildStatus::ok;
 }
+
+namespace detail {
+
+namespace {
+
+/// Adds the run's end to chain (see plan_run_end); curved: corners through the further knots.
+RunEnd add_run_end(SpeedChain& chain, Vec2 from, const Knots& k, std::size_t prev, std::size_t next, bool curved,
+                   const Limits& limits, const TrajectoryParams& prm) {
+  const int last = last_lambda_try(prm);
+  // Each corner takes two pieces; the straight to the end one more.
+  while (curved && last >= 0 && chain.size() + 3 <= SpeedChain::kMaxPieces) {
+    const std::size_t after = next_knot(k, next + 1, k[next], prm.min_segment_length);
+    if (after >= k.size()) break;
+    const double room = (k[next] - from).norm();  // the corner's entry leg must fit after `from`
+    bool placed = false;
+    for (int i = 0; i <= last && !placed; ++i) {
+      const double lambda = lambda_at(prm, i);
+      if (!(lambda > 0.0 && lambda < 1.0)) continue;
+      const BezierCurve c = place_corner(k[prev], k[next], k[after], lambda);
+      if ((c.x0 - c.x1).norm() > room) break;  // legs only grow as lambda falls
+      const CurveCheck kc = check_curve(c, limits, prm.slow_curves);
+      if (!kc.feasible) continue;
+      chain.add_straight(from, c.x0);
+      chain.add_curve(c, kc);
+      from = c.x2;
+      prev = next;
+      next = after;
+      placed = true;
+    }
+    if (!placed) break;
+  }
+  chain.add_straight(from, k[next]);
+  return {next, heading_of(k[next] - k[prev])};
+}
+
+}  // namespace
+
+bool plan_run_end(SpeedChain& chain, const Vec2& from, const Knots& k, std::size_t prev, std::size_t next,
+                  double v, const Limits& limits, const TrajectoryParams& prm, RunEnd& end) {
+  const int base = chain.size();
+  end = add_run_end(chain, from, k, prev, next, prm.curve_every_knot, limits, prm);
+  if (chain.plan(v, 0.0, limits)) return true;
+  if (end.end == next) return false;  // nothing curved to drop
+  chain.truncate(base);
+  end = add_run_end(chain, from, k, prev, next, false, limits, prm);
+  return chain.plan(v, 0.0, limits);
+}
+
+void append_run(Trajectory& out, const SpeedChain& chain, const Knots& k, const RunEnd& end, const Limits& limits,
+                const TrajectoryParams& prm) {
+  chain.append_to(out, limits);
+  append_holonomic(out, k[end.end], end.heading, 0.0, k, end.end + 1, limits, prm);
+}
+
+}  // namespace detail
 
 }  // namespace ramp::planner

@@ -32,6 +32,7 @@ struct TrajectoryParams {
   int transition_length_steps{40};     ///< build_hybrid: P tried at 1, 2, ... this many steps [-]
   int transition_m{5};                 ///< build_transition: number m of steps of the control cycle (the planner's default) [-]
   bool slow_curves{true};              ///< false: the paper's test, a curve must allow w <= w_max at full speed; true (default): drive tighter curves slower (check_curve) [-]
+  bool curve_every_knot{false};        ///< true: after the first corner, a corner curve at every further knot where one fits (lambda search), so the run stops only at the goal or at a knot too sharp for any curve; false (default): the paper's, the holonomic remainder after K2 [-]
   double heading_tolerance{1e-3};      ///< headings closer than this match: no transition, no rotation [rad]
   double knot_tolerance{1e-6};         ///< K0 must lie this close to the start position [m]
   double min_segment_length{1e-6};     ///< knots closer than this to the previous one are skipped [m]
@@ -62,7 +63,11 @@ BuildStatus build_holonomic(const Path& path, const TrajectoryState& start, cons
 /// (lambda search), straight X2 -> K2 ending at rest, then the holonomic remainder (turns in place
 /// at K2..., straights). Speed is continuous: the straight before the curve ends at the speed the
 /// curve takes (its entry speed for u'_max, or less when the straight is too short to reach it),
-/// the curve's u-profile starts from it.
+/// the curve's u-profile starts from it. With curve_every_knot the run goes on through K2, K3...
+/// in corner curves (each a lambda search on its two segments, its entry leg after the previous
+/// curve's exit) and ends at rest at the goal or at the first knot no curve fits; the holonomic
+/// remainder starts there. When the longer run cannot be driven from the start speed, the
+/// paper's run (to rest at K2) is taken.
 /// Heading mismatch (Fig. 1b/1c): P = start + l (cos theta, sin theta) for l = step, 2 step, ...
 /// (transition_length_steps tries, shortest first); a straight along the heading, a curve Cs at P
 /// onto P->K1 (legs (1 - transition_lambda) l), a straight to the corner curve at K1 (lambda
@@ -81,7 +86,8 @@ BuildStatus build_hybrid(const Path& path, const TrajectoryState& start, const L
 /// along s_k's heading with the line K0'->K1' (ahead of X0, before the first control point of the
 /// corner curve C' at K1'), X2 on that line beyond X1 at |X1 - X0| (less when C' is closer).
 /// The first feasible k wins: out = current on [t_from, t_k] + Cs + straight to C' + C' + straight
-/// to K2' (ending at rest) + holonomic remainder; t_switch = t_k. Feasible: Cs and C' pass
+/// to K2' (ending at rest; with curve_every_knot through the further knots as build_hybrid) +
+/// holonomic remainder; t_switch = t_k. Feasible: Cs and C' pass
 /// check_curve() and the speeds from s_k's speed can be driven without stopping. When current's
 /// heading at t_k points along the line (current straight through K0'), X1 = K0' (a corner rounding
 /// there); a robot already on the line needs no Cs. Steps where current turns in place or reverses

@@ -6,6 +6,10 @@
 
 #include "planner/trajectory_builder.hpp"
 
+namespace ramp::planner {
+class SpeedChain;
+}
+
 namespace ramp::planner::detail {
 
 bool valid_limits(const Limits& l);
@@ -40,5 +44,21 @@ void append_turn(Trajectory& out, const Vec2& pos, double theta, double w0, doub
 void append_stop_turning(Trajectory& out, const Vec2& pos, double theta, double w0, const Limits& limits);
 /// Straight from rest to rest, from -> to (distinct points).
 void append_rest_to_rest(Trajectory& out, const Vec2& from, const Vec2& to, const Limits& limits);
+
+/// Where a non-holonomic run ends at rest: at knot `end`, with this heading [rad].
+struct RunEnd {
+  std::size_t end{0};
+  double heading{0.0};
+};
+/// The end of a run whose chain so far ends at `from`, after a corner at k[prev], on the segment
+/// k[prev] -> k[next]: the straight to k[next], ending at rest there; with curve_every_knot,
+/// corner curves at k[next] and the further knots first (see build_hybrid). Then the speeds from
+/// v; when the curved run cannot be driven, the straight alone. False if neither can (the chain
+/// is left with the straight).
+bool plan_run_end(SpeedChain& chain, const Vec2& from, const Knots& k, std::size_t prev, std::size_t next,
+                  double v, const Limits& limits, const TrajectoryParams& prm, RunEnd& end);
+/// After a planned run: its pieces, then the holonomic remainder from where it ends at rest.
+void append_run(Trajectory& out, const SpeedChain& chain, const Knots& k, const RunEnd& end, const Limits& limits,
+                const TrajectoryParams& prm);
 
 }  // namespace ramp::planner::detail

@@ -62,9 +62,10 @@ double step_time(double t_from, double t_to, int m, int k) {
   return k == m ? t_to : t_from + k * (t_to - t_from) / m;
 }
 
-/// Step k: fills chain (Cs, straight, C', straight) when feasible; corner_used = -1 without C'.
+/// Step k: fills chain (Cs, straight, C', the run's end) when feasible, and where the run ends
+/// at rest; corner_used = -1 without C'.
 bool plan_step(const Trajectory& current, double t_k, const Path& target, const Target& tg, const Limits& limits,
-               const TrajectoryParams& prm, SpeedChain& chain, int& corner_used) {
+               const TrajectoryParams& prm, SpeedChain& chain, int& corner_used, RunEnd& end) {
   const TrajectoryState s = current.state_at(t_k);
   if (s.v < -prm.rest_speed) return false;                                           // reversing
   if (std::abs(s.v) <= prm.rest_speed && std::abs(s.w) > prm.rest_speed) return false;  // turning in place
@@ -95,12 +96,16 @@ bool plan_step(const Trajectory& current, double t_k, const Path& target, const 
       chain.add_curve(cs, ks);
       chain.add_straight(cs.x2, c0);
     }
+    const double v = std::max(s.v, 0.0);
     if (with_corner) {
       chain.add_curve(tg.corner[c], tg.check[c]);
-      chain.add_straight(tg.corner[c].x2, k[tg.j2]);
-    }
-    if (chain.plan(std::max(s.v, 0.0), 0.0, limits)) {
-      corner_used = with_corner ? c : -1;
+      if (plan_run_end(chain, tg.corner[c].x2, k, tg.j1, tg.j2, v, limits, prm, end)) {
+        corner_used = c;
+        return true;
+      }
+    } else if (chain.plan(v, 0.0, limits)) {
+      corner_used = -1;
+      end = {tg.j1, heading_of(tg.g)};
       return true;
     }
   }
@@ -123,7 +128,8 @@ bool transition_step_feasible(const Trajectory& current, double t_from, double t
   if (!make_target(target, limits, params, tg)) return false;
   SpeedChain chain;
   int corner = -1;
-  return plan_step(current, step_time(t_from, t_to, m, k), target, tg, limits, params, chain, corner);
+  RunEnd end;
+  return plan_step(current, step_time(t_from, t_to, m, k), target, tg, limits, params, chain, corner, end);
 }
 
 BuildStatus build_transition(const Trajectory& current, double t_from, double t_to, int m, const Path& target,
@@ -137,18 +143,15 @@ BuildStatus build_transition(const Trajectory& current, double t_from, double t_
   for (int k = m; k >= 1; --k) {
     const double t_k = step_time(t_from, t_to, m, k);
     int corner = -1;
-    if (!plan_step(current, t_k, target, tg, limits, params, chain, corner)) continue;
+    RunEnd end;
+    if (!plan_step(current, t_k, target, tg, limits, params, chain, corner, end)) continue;
     const Knots& kn = target.knots;
     const TrajectoryState s0 = current.state_at(t_from);
     out.reset(s0);
     out.set_knots(kn);
     out.set_heading_change(std::abs(wrap_angle(heading_of(tg.g) - s0.theta)));
     out.append_portion(current, t_from, t_k);
-    chain.append_to(out, limits);
-    if (corner >= 0)
-      append_holonomic(out, kn[tg.j2], heading_of(kn[tg.j2] - kn[tg.j1]), 0.0, kn, tg.j2 + 1, limits, params);
-    else
-      append_holonomic(out, kn[tg.j1], heading_of(tg.g), 0.0, kn, tg.j1 + 1, limits, params);
+    append_run(out, chain, kn, end, limits, params);
     out.finish(params.dt);
     t_switch = t_k;
     return (tg.has_k2 && corner < 0) ? BuildStatus::stop_at_knot : BuildStatus::ok;

@@ -186,6 +186,54 @@ TEST_CASE("trajectory: hybrid corner with the paper's limits", "[trajectory]") {
   CHECK(tr.duration() < h.duration());
 }
 
+TEST_CASE("trajectory: curve_every_knot curves through every knot a corner fits", "[trajectory]") {
+  const Limits lim;
+  TrajectoryParams prm;
+  prm.curve_every_knot = true;
+  Trajectory tr, paper;
+  const TrajectoryState s0 = state(0.0, 0.0, 0.0, 0.0);
+  SECTION("a zigzag: a curve at K1 and at K2, no turn in place, faster than the paper's run") {
+    const Path p{{{0.0, 0.0}, {1.5, 0.0}, {1.5, 1.5}, {3.0, 1.5}}};
+    REQUIRE(build_hybrid(p, s0, lim, prm, tr) == BuildStatus::ok);
+    CHECK(count(tr, SegmentType::bezier) == 2);
+    CHECK(count(tr, SegmentType::rotate) == 0);
+    CHECK(tr.nonholonomic_end_time() == tr.segments()[3].t_end);
+    test::CheckOptions o;
+    o.check_goal = true;
+    o.goal = {3.0, 1.5};
+    CHECK(test::check_trajectory(tr, lim, o).empty());  // no stop before the last curve's end either
+    prm.curve_every_knot = false;
+    REQUIRE(build_hybrid(p, s0, lim, prm, paper) == BuildStatus::ok);
+    CHECK(count(paper, SegmentType::rotate) == 1);
+    CHECK(tr.duration() < paper.duration() - 1.0);
+    // The first corner is the paper's: the same curve.
+    CHECK(tr.segments()[1].curve.x0 == paper.segments()[1].curve.x0);
+  }
+  SECTION("a hairpin at K2: the run ends at rest there and turns in place") {
+    const Path p{{{0.0, 0.0}, {1.5, 0.0}, {1.5, 1.5}, {1.5, 0.2}, {3.0, 0.2}}};
+    REQUIRE(build_hybrid(p, s0, lim, prm, tr) == BuildStatus::ok);
+    CHECK(count(tr, SegmentType::bezier) == 1);
+    const Segment* r = first_of(tr, SegmentType::rotate);
+    REQUIRE(r != nullptr);
+    CHECK(r->origin.isApprox(Vec2(1.5, 1.5)));
+    CHECK(tr.state_at(r->t_begin).v == 0.0);
+    test::CheckOptions o;
+    o.check_goal = true;
+    o.goal = {3.0, 0.2};
+    CHECK(test::check_trajectory(tr, lim, o).empty());
+  }
+  SECTION("a transition onto a zigzag curves on through its knots") {
+    const Path p{{{0.5, 0.5}, {2.5, 0.5}, {2.5, 2.5}, {4.5, 2.5}}};
+    REQUIRE(build_hybrid(p, state(0.0, 0.5, 0.5, kPi / 2), lim, prm, tr) == BuildStatus::ok);
+    CHECK(count(tr, SegmentType::bezier) == 3);
+    CHECK(count(tr, SegmentType::rotate) == 0);
+    test::CheckOptions o;
+    o.check_goal = true;
+    o.goal = {4.5, 2.5};
+    CHECK(test::check_trajectory(tr, lim, o).empty());
+  }
+}
+
 TEST_CASE("trajectory: hybrid transition when the heading does not match (Fig. 1c)", "[trajectory]") {
   const Limits lim;
   const TrajectoryParams prm;
@@ -265,9 +313,10 @@ TEST_CASE("trajectory: random hybrid conversions", "[trajectory][random]") {
   const Limits lim;
   TrajectoryParams prm;
   prm.slow_curves = GENERATE(false, true);
+  prm.curve_every_knot = GENERATE(false, true);
   Rng rng(31337);
   Trajectory tr;
-  int n_ok = 0, n_rot = 0, n_stop = 0, n_two = 0;
+  int n_ok = 0, n_rot = 0, n_stop = 0, n_two = 0, n_three = 0;  // three: curves and no turn at all
   int failures = 0;
   for (int i = 0; i < 3000 && failures < 10; ++i) {
     const Vec2 start(rng.uniform(0.0, 3.5), rng.uniform(0.0, 3.5));
@@ -291,11 +340,16 @@ TEST_CASE("trajectory: random hybrid conversions", "[trajectory][random]") {
       o.goal = p.knots.back();
       o.heading_jump = prm.heading_tolerance + 1e-9;
       o.nonholonomic_strict = st == BuildStatus::ok;
+      if (prm.curve_every_knot) o.max_curves = static_cast<int>(p.knots.size());
       err = test::check_trajectory(tr, lim, o);
       const TrajectoryState b = tr.start_state();
       if (b.position() != start || b.v != v || b.t != s0.t) err += " start state differs;";
       if (std::abs(wrap_angle(b.theta - theta)) > prm.heading_tolerance + 1e-12) err += " start heading differs;";
-      if (st == BuildStatus::ok && count(tr, SegmentType::bezier) > 2) err += " more than two curves;";
+      if (st == BuildStatus::ok && !prm.curve_every_knot && count(tr, SegmentType::bezier) > 2)
+        err += " more than two curves;";
+      if (st == BuildStatus::ok && prm.curve_every_knot && count(tr, SegmentType::rotate) == 0 &&
+          count(tr, SegmentType::bezier) >= 3)
+        ++n_three;
     }
     if (!err.empty()) {
       ++failures;
@@ -309,8 +363,10 @@ TEST_CASE("trajectory: random hybrid conversions", "[trajectory][random]") {
   CHECK(n_two > 300);
   CHECK(n_rot > 0);
   CHECK(n_stop > 0);
-  WARN("hybrid (slow_curves " << prm.slow_curves << "): ok " << n_ok << ", rotate_at_start " << n_rot
-                              << ", stop_at_knot " << n_stop << ", two curves " << n_two);
+  CHECK((n_three > 50) == prm.curve_every_knot);
+  WARN("hybrid (slow_curves " << prm.slow_curves << ", curve_every_knot " << prm.curve_every_knot << "): ok "
+                              << n_ok << ", rotate_at_start " << n_rot << ", stop_at_knot " << n_stop
+                              << ", two curves " << n_two << ", three or more and no turn " << n_three);
 }
 
 TEST_CASE("trajectory: transition when the current trajectory is straight rounds the corner at K0'", "[trajectory]") {
@@ -379,6 +435,7 @@ TEST_CASE("trajectory: random transitions pick the latest feasible step", "[traj
   const Limits lim;
   TrajectoryParams prm;
   prm.slow_curves = GENERATE(false, true);
+  prm.curve_every_knot = GENERATE(false, true);
   Rng rng(2718);
   Trajectory cur, out;
   int n_ok = 0, n_none = 0, n_stop = 0, n_earlier = 0;
@@ -428,6 +485,7 @@ TEST_CASE("trajectory: random transitions pick the latest feasible step", "[traj
       o.heading_jump = prm.heading_tolerance + 1e-9;
       o.nonholonomic_strict = st == BuildStatus::ok;
       o.nh_begin = t_switch;
+      if (prm.curve_every_knot) o.max_curves = static_cast<int>(p.knots.size() + target.knots.size());
       err << test::check_trajectory(out, lim, o);
       // The transition starts at the switch with current's state there.
       const TrajectoryState sw = cur.state_at(t_switch), so = out.state_at(t_switch + 1e-12);

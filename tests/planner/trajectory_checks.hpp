@@ -18,6 +18,7 @@ struct CheckOptions {
   bool check_goal{false};
   bool nonholonomic_strict{true};  ///< no rotation, no stop in (t_nh_begin, nonholonomic_end]
   double nh_begin{-INFINITY};      ///< start of the portion checked strictly [s]
+  int max_curves{3};               ///< more Bezier curves than this is an error (curve_every_knot: any number)
 };
 
 inline std::string check_trajectory(const Trajectory& tr, const Limits& lim, const CheckOptions& opt) {
@@ -77,7 +78,8 @@ inline std::string check_trajectory(const Trajectory& tr, const Limits& lim, con
       if (s.type == SegmentType::bezier && st.v > 1e-9 && std::abs(st.w) * lim.min_radius > st.v * (1 + 1e-9))
         err << " radius " << st.v / std::abs(st.w) << " below min at " << t << ";";
       if (s.type == SegmentType::rotate && std::abs(st.v) > 0.0) err << " moving while rotating;";
-      if (opt.nonholonomic_strict && t > nh_begin + 1e-9 && t <= nh) min_v_nh = std::min(min_v_nh, st.v);
+      // (The end of the trajectory, at rest at the goal, may be the end of a curve.)
+      if (opt.nonholonomic_strict && t > nh_begin + 1e-9 && t <= nh && t < t1) min_v_nh = std::min(min_v_nh, st.v);
       // Eq. 1 from central differences of x, y (away from the segment's ends).
       const double h = 1e-6;
       if (t - h > s.t_begin && t + h < s.t_end) {
@@ -104,7 +106,7 @@ inline std::string check_trajectory(const Trajectory& tr, const Limits& lim, con
   if (opt.expect_rest_at_end && (std::abs(end.v) > 1e-9 || std::abs(end.w) > 1e-9)) err << " not at rest at the end;";
   if (opt.check_goal && std::hypot(end.x - opt.goal.x(), end.y - opt.goal.y()) > 1e-9)
     err << " ends at (" << end.x << "," << end.y << ") not at the goal;";
-  if (beziers > 3) err << " " << beziers << " curves;";
+  if (beziers > opt.max_curves) err << " " << beziers << " curves;";
   return err.str();
 }
 
