@@ -24,7 +24,12 @@ inline const std::vector<Profile>& profiles() {
   static const std::vector<Profile> p{
       {"paper", "the defaults: the paper's population of 3 and 3 children a planning cycle", {}},
       {"tuned", "the search sized to the planning cycle's compute (p99 about 1 ms on 2 cores)",
-       {{"population", 32}, {"children_per_cycle", 40}, {"margin_growth", 0.05}}},
+       {{"population", 32},
+        {"children_per_cycle", 40},
+        {"margin_growth", 0.05},
+        {"heading_weight", 0.3},
+        {"clearance_weight", 0.2},
+        {"curve_every_knot", 1}}},
   };
   return p;
 }

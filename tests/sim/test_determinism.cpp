@@ -55,6 +55,10 @@ TEST_CASE("a profile sets its keys unless a key is given later", "[determinism]"
   CHECK(tuned.planner.population == 32);
   CHECK(tuned.planner.modify.children_per_cycle == 40);
   CHECK(tuned.planner.collision.margin_growth == 0.05);
+  CHECK(tuned.planner.cost.heading_weight == 0.3);
+  CHECK(tuned.planner.cost.clearance_weight == 0.2);
+  CHECK(tuned.planner.trajectory.curve_every_knot);
+  CHECK_FALSE(load("paper-three-dynamic.yaml").planner.trajectory.curve_every_knot);
   // A profile is RAMP-H's: in another mode it sets nothing (dwa keeps its margin_growth 0.1).
   const auto dwa = load("paper-three-dynamic.yaml", {"planner.mode=dwa", "planner.profile=tuned"});
   CHECK(dwa.planner.collision.margin_growth == 0.1);
