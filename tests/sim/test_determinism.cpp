@@ -44,9 +44,9 @@ TEST_CASE("golden trace hash of the paper scenario with the RAMP-H planner", "[d
 
 TEST_CASE("golden trace hash of the tuned profile", "[determinism]") {
   const auto r = run_scenario(load("paper-three-dynamic.yaml", {"planner.profile=tuned"}));
-  CHECK(r.summary.trace_hash == "ed35b888c9c35c26");
+  CHECK(r.summary.trace_hash == "30dc0b4724c08024");
   const auto h = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=holonomic", "planner.profile=tuned"}));
-  CHECK(h.summary.trace_hash == "483d6696645a04e3");
+  CHECK(h.summary.trace_hash == "78d01bc22d682a74");
 }
 
 TEST_CASE("a profile sets its keys unless a key is given later", "[determinism]") {
