@@ -17,9 +17,10 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// Margins, goal and where the centre may be, as RAMP-H has them, with the block's margins.
-CollisionQuery make_query(const OmplParams& p, const RobotModel& robot, const Task& task) {
+CollisionQuery make_query(const OmplParams& p, bool exact, const RobotModel& robot, const Task& task) {
   CollisionQuery q;
   q.robot = &robot.footprint;
+  q.exact = exact;  // the collision block's exact_footprints, as RAMP-H and DWA
   q.margin = p.safety_margin;
   q.margin_growth = p.margin_growth;
   q.goal = task.goal;
@@ -41,7 +42,7 @@ struct OmplPlanner::Impl {
         robot(r),
         task(t),
         clock(std::move(c)),
-        query(make_query(pp.ompl, robot, task)),
+        query(make_query(pp.ompl, pp.collision.exact_footprints, robot, task)),
         search(pp.ompl, robot, task, query, pp.trajectory.dt, seed) {}
 
   PlannerParams params;

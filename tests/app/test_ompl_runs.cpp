@@ -114,3 +114,27 @@ TEST_CASE("an ompl run twice in one process and once in another gives one trace 
   REQUIRE(other.scenario);
   CHECK(ramp::sim::run_scenario(*other.scenario).summary.trace_hash != a.summary.trace_hash);
 }
+
+TEST_CASE("ompl checks exact footprints when the scenario says so: a long wall's circle no longer blocks",
+          "[app][ompl]") {
+  if (!ompl_built()) {
+    WARN("this build has no OMPL (libompl-dev): skipped");
+    return;
+  }
+  // A 4 m x 0.4 m wall below the straight way: its circumcircle (2.02 m) covers the 3 m wide
+  // world from edge to edge, the wall itself leaves 1 m above it.
+  const std::string yaml =
+      "name: wall\n"
+      "duration: 40\n"
+      "world: {size: [6, 3], walls: true}\n"
+      "robot: {start: [0.5, 2.5, 0], goal: [5.5, 2.5]}\n"
+      "planner: {mode: ompl}\n"
+      "obstacles:\n"
+      "  - {name: wall, shape: {box: [4, 0.4]}, start: [3, 1.2, 0], static: true}\n";
+  auto circles = ramp::sim::load_scenario_text(yaml, "wall.yaml");
+  REQUIRE(circles.scenario);
+  CHECK(ramp::sim::run_scenario(*circles.scenario).summary.outcome != "goal");
+  auto exact = ramp::sim::load_scenario_text(yaml, "wall.yaml", {"planner.exact_footprints=true"});
+  REQUIRE(exact.scenario);
+  CHECK(ramp::sim::run_scenario(*exact.scenario).summary.outcome == "goal");
+}

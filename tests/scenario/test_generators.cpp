@@ -59,6 +59,24 @@ TEST_CASE("every family: scenes that load, start and goal free and reachable, bo
   }
 }
 
+TEST_CASE("scenes with long static boxes have the planners check exact footprints", "[generators]") {
+  // A rack or a wall as the circle of its circumradius closes the aisles and the door beside it.
+  for (const gen::Family& f : gen::families()) {
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      INFO(f.name << " seed " << seed);
+      const Scenario s = loads(yaml_of(f, seed));  // through the YAML: the file says so too
+      bool long_box = false;
+      for (const auto& o : s.obstacles)
+        long_box |= o.is_static && o.shape.kind == Shape::Kind::box &&
+                    std::max(o.shape.box[0], o.shape.box[1]) > 2.0 * std::min(o.shape.box[0], o.shape.box[1]);
+      CHECK(s.planner.collision.exact_footprints == long_box);
+    }
+  }
+  const gen::Family* w = gen::find_family("warehouse");
+  REQUIRE(w != nullptr);
+  CHECK(yaml_of(*w, 1).find("exact_footprints: true") != std::string::npos);
+}
+
 TEST_CASE("knobs change the scene and name it, the defaults name the family", "[generators]") {
   const gen::Family& crowd = *gen::find_family("crowd");
   const Scenario plain = loads(yaml_of(crowd, 5));

@@ -5,6 +5,10 @@
 
 namespace ramp::sim::gen {
 
+namespace {
+constexpr double kElongated = 2.0;  ///< a static box longer than this many times its width is long
+}  // namespace
+
 double snap(double x, double step) {
   const double per_unit = std::round(1.0 / step);
   return std::round(x * per_unit) / per_unit;
@@ -113,6 +117,12 @@ double duration_for(const Scenario& s) {
 }
 
 std::string finish(Scenario& s, const std::string& family, std::uint64_t seed, const std::vector<std::string>& knobs) {
+  // A long static box (a rack, a wall) as a circle of its circumradius closes the passages
+  // beside it: the planners check exact footprints in such a scene.
+  for (const ObstacleSpec& o : s.obstacles)
+    if (o.is_static && o.shape.kind == Shape::Kind::box &&
+        std::max(o.shape.box[0], o.shape.box[1]) > kElongated * std::min(o.shape.box[0], o.shape.box[1]))
+      s.planner.collision.exact_footprints = true;
   std::string set;
   for (const auto& k : knobs) set += (set.empty() ? "" : " ") + std::string("--set ") + k;
   s.seed = seed;
