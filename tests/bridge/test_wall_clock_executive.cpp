@@ -148,7 +148,16 @@ TEST_CASE("wall-clock executive: stale odometry stops the base at once, fresh od
   pub.on.store(false);
   std::this_thread::sleep_for(std::chrono::milliseconds(30));  // any message in flight has landed
   const double last = base.robot().state.t;
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  // Until the executive has sent a zero command after the last odometry (however long the
+  // machine takes to get there), then a little longer: zeros must keep coming.
+  REQUIRE(eventually(
+      [&] {
+        for (const auto& s : base.sent())
+          if (s.t > last && zero(s.cmd)) return true;
+        return false;
+      },
+      30.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
   const double resumed = steady_seconds();
   pub.on.store(true);
   REQUIRE(eventually([&] { return moving(base); }, 10.0));
@@ -258,8 +267,10 @@ TEST_CASE("SimBase holds the world at t = 0 until the first command, and stops a
   CHECK(obs[0].index == 0);
   CHECK(obs[0].state.pose.x == Approx(sc.obstacles[0].start.x).margin(1e-6));  // Box2D keeps floats
 
+  const double t0 = sim.robot().state.t;
   sim.send(Twist{0.3, 0.0});  // once, then nothing: the command times out after 0.6 s
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // Until the world has run 1.5 s by its own odometry stamps, however long that takes.
+  REQUIRE(eventually([&] { return sim.robot().state.t - t0 >= 1.5; }, 60.0));
   stop.request("test");
   world.join();
   CHECK(sim.started());
