@@ -49,8 +49,10 @@ struct Active {
 };
 
 /// The check over samples, with obstacle i's pose at the k-th sample from pose_of(k, i, o, t).
-template <class PoseOf>
-CollisionResult check_samples(SampleRange samples, double t_b, double t_b_standing,
+/// The samples begin at `start`; more(n) gives the end of the first n (fewer at the end of the
+/// samples to check), so that samples past a collision need not be computed.
+template <class More, class PoseOf>
+CollisionResult check_samples(const TrajectoryState* start, More more, double t_b, double t_b_standing,
                               const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q,
                               PoseOf pose_of) {
   CollisionResult r;
@@ -96,17 +98,21 @@ CollisionResult check_samples(SampleRange samples, double t_b, double t_b_standi
     c = Vec2(0.5 * (b.x0 + b.x1), 0.5 * (b.y0 + b.y1));
     r = 0.5 * std::hypot(b.x1 - b.x0, b.y1 - b.y0);
   };
-  for (const TrajectoryState* chunk = samples.begin(); chunk < samples.end(); chunk += kChunk) {
-    const TrajectoryState* chunk_end = std::min(chunk + kChunk, samples.end());
+  const TrajectoryState* end = start;
+  for (const TrajectoryState* chunk = start;; chunk += kChunk) {
+    const std::size_t index = static_cast<std::size_t>(chunk - start);
+    if (index % kGroup == 0) end = more(index + kGroup);  // the samples of a new group of chunks
+    if (chunk >= end) break;
+    const TrajectoryState* chunk_end = std::min(chunk + kChunk, end);
     const Box box = bound(chunk, chunk_end);
     const double t0 = chunk->t, t1 = (chunk_end - 1)->t;
-    if (static_cast<std::size_t>(chunk - samples.begin()) % kGroup == 0) {
+    if (index % kGroup == 0) {
       // A new group of chunks: the obstacles that may come near in it.
       active.erase(std::remove_if(active.begin(), active.end(), [&](const Active& a) { return t0 > a.until; }),
                    active.end());
       group.clear();
       if (!active.empty()) {
-        const TrajectoryState* group_end = std::min(chunk + kGroup, samples.end());
+        const TrajectoryState* group_end = std::min(chunk + kGroup, end);
         Vec2 gc;
         double gr = 0.0;
         circle(bound(chunk, group_end), gc, gr);
@@ -148,7 +154,7 @@ CollisionResult check_samples(SampleRange samples, double t_b, double t_b_standi
         first = false;
       }
       const Pose robot{s.x, s.y, s.theta};
-      const std::size_t k = static_cast<std::size_t>(it - samples.begin());
+      const std::size_t k = static_cast<std::size_t>(it - start);
       for (const Active* a : near) {
         if (s.t > a->until) continue;
         const PredictedObstacle& o = obstacles[a->i];
@@ -175,19 +181,30 @@ CollisionResult check_samples(SampleRange samples, double t_b, double t_b_standi
   return r;
 }
 
+/// check_samples()'s `more` of samples all taken already.
+auto all_of(SampleRange samples) {
+  return [samples](std::size_t n) { return samples.begin() + std::min(n, samples.size()); };
+}
+
+Pose predicted_pose(std::size_t, std::size_t, const PredictedObstacle& o, double t) { return o.prediction.at(t); }
+
 }  // namespace
 
 CollisionResult check_collisions(const Trajectory& traj, double t_a, double t_b, double t_b_standing,
                                  const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q) {
   if (!(t_b >= t_a)) return CollisionResult{};
   t_b_standing = std::max(t_b, t_b_standing);
-  return check_collisions(traj.samples_between(t_a, t_b_standing), t_b, t_b_standing, obstacles, q);
+  // The trajectory's samples in [t_a, t_b_standing], computed as the check gets to them.
+  const std::size_t lo = traj.first_sample_at(t_a);
+  const SampleRange head = traj.samples_up_to(lo, 0, t_b_standing);
+  return check_samples(
+      head.begin(), [&](std::size_t n) { return traj.samples_up_to(lo, n, t_b_standing).end(); }, t_b, t_b_standing,
+      obstacles, q, predicted_pose);
 }
 
 CollisionResult check_collisions(SampleRange samples, double t_b, double t_b_standing,
                                  const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q) {
-  return check_samples(samples, t_b, t_b_standing, obstacles, q,
-                       [](std::size_t, std::size_t, const PredictedObstacle& o, double t) { return o.prediction.at(t); });
+  return check_samples(samples.begin(), all_of(samples), t_b, t_b_standing, obstacles, q, predicted_pose);
 }
 
 void PredictionBins::fill(const std::vector<PredictedObstacle>& obstacles, double width) {
@@ -223,7 +240,7 @@ void PredictedPoses::fill(const std::vector<PredictedObstacle>& obstacles, const
 CollisionResult check_collisions(SampleRange samples, const PredictedPoses& poses, double t_b, double t_b_standing,
                                  const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q) {
   const std::size_t known = poses.times();
-  return check_samples(samples, t_b, t_b_standing, obstacles, q,
+  return check_samples(samples.begin(), all_of(samples), t_b, t_b_standing, obstacles, q,
                        [&](std::size_t k, std::size_t i, const PredictedObstacle& o, double t) {
                          return k < known ? poses.at(k, i) : o.prediction.at(t);
                        });

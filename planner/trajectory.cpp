@@ -105,6 +105,9 @@ void Trajectory::reset(const TrajectoryState& start) {
   heading_change_ = 0.0;
   segments_.clear();
   samples_.clear();
+  last_k_ = -1;
+  next_k_ = 0;
+  complete_ = true;
   knots_.clear();
 }
 
@@ -185,32 +188,58 @@ TrajectoryState Trajectory::state_at(double t) const {
 
 void Trajectory::finish(double dt) {
   dt_ = dt > 0.0 ? dt : 0.1;
-  sample(false);
+  samples_.clear();
+  last_k_ = static_cast<long>(std::floor(duration() / dt_ + 1e-9));
+  next_k_ = 0;
+  seg_ = 0;
+  phase_ = 0;
+  complete_ = false;
+  make_room();
 }
 
-void Trajectory::sample(bool positions_only) {
-  const double t0 = start_.t, dur = duration();
-  const long n = static_cast<long>(std::floor(dur / dt_ + 1e-9));
-  const std::size_t had = samples_.size();
-  samples_.resize(static_cast<std::size_t>(n) + 2);  // no allocation once the capacity is there
-  std::size_t m = 0, i = 0;
-  int phase = 0;
-  for (long k = 0; k <= n; ++k) {
-    const double t = t0 + static_cast<double>(k) * dt_;
-    if (segments_.empty()) {
-      samples_[m++] = state_at(t);
-      continue;
-    }
-    while (i + 1 < segments_.size() && t >= segments_[i].t_end) {  // as state_at at joints
-      ++i;
-      phase = 0;
-    }
-    if (positions_only && m < had) segments_[i].eval_position(t, phase, samples_[m++]);
-    else segments_[i].eval(t, phase, samples_[m++]);
+void Trajectory::eval_sample(long k, std::size_t& seg, int& phase, bool positions_only, TrajectoryState& out) const {
+  const double t = start_.t + static_cast<double>(k) * dt_;
+  if (segments_.empty()) {
+    out = state_at(t);
+    return;
   }
-  if (t0 + static_cast<double>(n) * dt_ < end_time_ - 1e-9 * (1.0 + std::abs(end_time_)))
-    samples_[m++] = state_at(end_time_);
-  samples_.resize(m);
+  while (seg + 1 < segments_.size() && t >= segments_[seg].t_end) {  // as state_at at joints
+    ++seg;
+    phase = 0;
+  }
+  if (positions_only) segments_[seg].eval_position(t, phase, out);
+  else segments_[seg].eval(t, phase, out);
+}
+
+void Trajectory::make_room() const {
+  // Room for all the samples, so that computing more moves none (a copy has only what it holds).
+  if (!complete_ && samples_.capacity() < static_cast<std::size_t>(last_k_) + 2)
+    samples_.reserve(static_cast<std::size_t>(last_k_) + 2);
+}
+
+bool Trajectory::sample_next() const {
+  if (complete_) return false;
+  make_room();
+  if (next_k_ <= last_k_) {
+    samples_.emplace_back();
+    eval_sample(next_k_++, seg_, phase_, false, samples_.back());
+    return true;
+  }
+  complete_ = true;
+  if (start_.t + static_cast<double>(last_k_) * dt_ < end_time_ - 1e-9 * (1.0 + std::abs(end_time_))) {
+    samples_.push_back(state_at(end_time_));
+    return true;
+  }
+  return false;
+}
+
+void Trajectory::sample_until(double t_b) const {
+  while (!complete_) {
+    // The next sample's time: k dt, or the end's once they are done.
+    const double t = next_k_ <= last_k_ ? start_.t + static_cast<double>(next_k_) * dt_ : end_time_;
+    if (t > t_b) return;
+    sample_next();
+  }
 }
 
 void Trajectory::translate(const Vec2& d) {
@@ -223,17 +252,46 @@ void Trajectory::translate(const Vec2& d) {
     s.curve.x2 += d;
   }
   for (Vec2& k : knots_) k += d;
-  // Re-sampled, so samples stay exactly state_at; only positions change.
-  if (!samples_.empty()) sample(true);
+  // The samples taken are re-evaluated, so that they stay exactly state_at; only positions change.
+  std::size_t seg = 0;
+  int phase = 0;
+  for (long k = 0; k < next_k_ && k <= last_k_; ++k)
+    eval_sample(k, seg, phase, true, samples_[static_cast<std::size_t>(k)]);
+  if (complete_ && samples_.size() > static_cast<std::size_t>(last_k_) + 1) samples_.back() = state_at(end_time_);
 }
 
 SampleRange Trajectory::samples_between(double t_a, double t_b) const {
+  sample_until(t_b);
   const auto lo = std::lower_bound(samples_.begin(), samples_.end(), t_a,
                                    [](const TrajectoryState& s, double t) { return s.t < t; });
   const auto hi = std::upper_bound(lo, samples_.end(), t_b,
                                    [](double t, const TrajectoryState& s) { return t < s.t; });
   const TrajectoryState* base = samples_.data();
   return {base + (lo - samples_.begin()), base + (hi - samples_.begin())};
+}
+
+std::size_t Trajectory::first_sample_at(double t_a) const {
+  make_room();
+  sample_until(t_a);  // then the first at or after t_a is computed, or is the next
+  const auto lo = std::lower_bound(samples_.begin(), samples_.end(), t_a,
+                                   [](const TrajectoryState& s, double t) { return s.t < t; });
+  return static_cast<std::size_t>(lo - samples_.begin());
+}
+
+SampleRange Trajectory::samples_up_to(std::size_t first, std::size_t n, double t_b) const {
+  // At least first + n samples (or all), then cut at t_b.
+  make_room();
+  while (samples_.size() < first + n && !complete_) {
+    const double t = next_k_ <= last_k_ ? start_.t + static_cast<double>(next_k_) * dt_ : end_time_;
+    if (t > t_b) break;
+    sample_next();
+  }
+  const TrajectoryState* base = samples_.data();
+  std::size_t hi = std::min(samples_.size(), first + n);
+  if (first >= hi) return {base + std::min(first, samples_.size()), base + std::min(first, samples_.size())};
+  const auto end = std::upper_bound(samples_.begin() + static_cast<long>(first), samples_.begin() + static_cast<long>(hi),
+                                    t_b, [](double t, const TrajectoryState& s) { return t < s.t; });
+  return {base + first, base + (end - samples_.begin())};
 }
 
 }  // namespace ramp::planner

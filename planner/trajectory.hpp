@@ -75,6 +75,10 @@ class Trajectory {
   /// src's end the robot holds src's last state.
   void append_portion(const Trajectory& src, double t_a, double t_b);
   /// Sample at start_time() + k dt [s] (k = 0, 1, ...) and at end_time(). Call after the last add.
+  /// The samples are computed when first asked for (samples(), samples_between()), in time
+  /// order and only as far as asked: a check that stops at an early collision does not pay for
+  /// the rest. The numbers are those of sampling the whole trajectory at once. So the const
+  /// accessors below write the samples' cache: a Trajectory is not read from two threads at once.
   void finish(double dt);
   /// Rigid shift of every position (start, segments, curves, samples, knots) by d [m]; times,
   /// headings and speeds unchanged (the planner's adjust).
@@ -89,10 +93,19 @@ class Trajectory {
   TrajectoryState end_state() const { return state_at(end_time_); }
 
   const std::vector<Segment>& segments() const { return segments_; }
-  const std::vector<TrajectoryState>& samples() const { return samples_; }
+  /// All samples (empty before finish()).
+  const std::vector<TrajectoryState>& samples() const {
+    sample_until(kNoLimit);
+    return samples_;
+  }
   double sample_step() const { return dt_; }  ///< [s]
-  /// Samples with t in [t_a, t_b].
+  /// Samples with t in [t_a, t_b]. The range stays valid until the trajectory is changed (asking
+  /// for more samples does not move those already taken).
   SampleRange samples_between(double t_a, double t_b) const;
+  /// Index of the first sample at or after t_a: samples_up_to(first, n, t_b) then gives samples
+  /// first, first + 1, ... as far as the n-th or the last with t <= t_b, computing no more.
+  std::size_t first_sample_at(double t_a) const;
+  SampleRange samples_up_to(std::size_t first, std::size_t n, double t_b) const;
 
   /// End of the last Bezier curve, start_time() if there is none [s].
   double nonholonomic_end_time() const { return nonholonomic_end_; }
@@ -104,9 +117,16 @@ class Trajectory {
   void set_knots(const Knots& k) { knots_.assign(k.begin(), k.end()); }
 
  private:
+  static constexpr double kNoLimit = 1e300;
   Segment& push(SegmentType type, double duration);
-  /// finish()'s sampling at dt_; positions_only: only the positions of the samples there are.
-  void sample(bool positions_only);
+  /// Compute the samples with t <= t_b not computed yet (the samples at k dt, then the end's).
+  void sample_until(double t_b) const;
+  /// The sample at start_time() + k dt into out (only its position: positions_only), walking
+  /// the segments from seg at profile phase `phase` (both updated; times increase).
+  void eval_sample(long k, std::size_t& seg, int& phase, bool positions_only, TrajectoryState& out) const;
+  void make_room() const;
+  /// The next sample of the sampling at dt_; false when there is none left.
+  bool sample_next() const;
 
   TrajectoryState start_;
   double end_time_{0.0};
@@ -114,8 +134,16 @@ class Trajectory {
   double nonholonomic_end_{0.0};
   double heading_change_{0.0};
   std::vector<Segment> segments_;
-  std::vector<TrajectoryState> samples_;
   Knots knots_;
+  // The samples' cache: samples_ holds those computed so far, with room for all (so that
+  // computing more never moves them); the sampling goes on at step next_k_ of last_k_ (then the
+  // end's sample), in segment seg_ at profile phase phase_.
+  mutable std::vector<TrajectoryState> samples_;
+  long last_k_{-1};
+  mutable long next_k_{0};
+  mutable std::size_t seg_{0};
+  mutable int phase_{0};
+  mutable bool complete_{true};
 };
 
 }  // namespace ramp::planner

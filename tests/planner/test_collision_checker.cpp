@@ -273,10 +273,12 @@ TEST_CASE("the broad phase never disagrees with the check of every sample agains
     bins.fill(obs, rng.uniform(0.05, 0.6));
     const double t_a = t0 + rng.uniform(0.0, 1.0), t_b = t_a + rng.uniform(0.0, 6.0);
     const double t_b_standing = t_b + rng.uniform(0.0, 6.0);
+    // The checks take samples as they go: give them copies with none taken yet.
+    const Trajectory fresh = tr, fresh_too = tr;
+    const CollisionResult plain = check_collisions(fresh, t_a, t_b, t_b_standing, obs, q);
     const CollisionResult want = reference_check(tr, t_a, t_b, t_b_standing, obs, q);
-    const CollisionResult plain = check_collisions(tr, t_a, t_b, t_b_standing, obs, q);
     q.bins = &bins;
-    const CollisionResult binned = check_collisions(tr, t_a, t_b, t_b_standing, obs, q);
+    const CollisionResult binned = check_collisions(fresh_too, t_a, t_b, t_b_standing, obs, q);
     collisions += std::isfinite(want.time) ? 1 : 0;
     close += want.clearance <= q.clearance_cap ? 1 : 0;
     INFO("run " << run);

@@ -141,6 +141,58 @@ TEST_CASE("trajectory: translate shifts every position, nothing else", "[traject
   CHECK(test::check_trajectory(tr, lim, o).empty());
 }
 
+namespace {
+bool same_state(const TrajectoryState& a, const TrajectoryState& b) {
+  return a.t == b.t && a.x == b.x && a.y == b.y && a.theta == b.theta && a.v == b.v && a.w == b.w && a.a == b.a &&
+         a.alpha == b.alpha;
+}
+}  // namespace
+
+TEST_CASE("trajectory: samples taken as asked for are those of sampling it whole, through copies and translations",
+          "[trajectory]") {
+  const Limits lim;
+  TrajectoryParams prm;
+  Rng rng(1220);
+  for (int run = 0; run < 300; ++run) {
+    INFO("run " << run);
+    prm.dt = rng.uniform(0.02, 0.3);
+    const Vec2 start(rng.uniform(0.0, 4.0), rng.uniform(0.0, 4.0));
+    Trajectory lazy;
+    const TrajectoryState s0 = state(rng.uniform(0.0, 50.0), start.x(), start.y(), rng.uniform(-kPi, kPi),
+                                     rng.uniform(0.0, 0.3));
+    if (build_hybrid(random_path(rng, start), s0, lim, prm, lazy) == BuildStatus::invalid_input) continue;
+    Trajectory whole = lazy;
+    const std::vector<TrajectoryState> all = whole.samples();
+    REQUIRE(!all.empty());
+    // Ranges at random times, in any order, against the whole sampling.
+    const TrajectoryState* first = nullptr;
+    std::size_t first_index = 0;
+    for (int k = 0; k < 4; ++k) {
+      const double t_a = rng.uniform(lazy.start_time() - 1.0, lazy.end_time() + 1.0);
+      const double t_b = t_a + rng.uniform(0.0, 0.5 * lazy.duration());
+      const SampleRange r = lazy.samples_between(t_a, t_b), w = whole.samples_between(t_a, t_b);
+      REQUIRE(r.size() == w.size());
+      for (std::size_t i = 0; i < r.size(); ++i) REQUIRE(same_state(r.begin()[i], w.begin()[i]));
+      const std::size_t lo = lazy.first_sample_at(t_a);
+      if (first == nullptr && !r.empty()) first = r.begin(), first_index = lo;
+      const std::size_t n = rng.below(40);
+      const SampleRange u = lazy.samples_up_to(lo, n, t_b);
+      REQUIRE(u.size() == std::min<std::size_t>(n, w.size()));
+      for (std::size_t i = 0; i < u.size(); ++i) REQUIRE(same_state(u.begin()[i], w.begin()[i]));
+      // Copy part-way, translate the copy and the whole one: the same samples after.
+      const Vec2 d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+      Trajectory part = lazy, done = whole;
+      part.translate(d);
+      done.translate(d);
+      REQUIRE(part.samples().size() == done.samples().size());
+      for (std::size_t i = 0; i < done.samples().size(); ++i) REQUIRE(same_state(part.samples()[i], done.samples()[i]));
+    }
+    // Taking more samples moved none of those taken before.
+    REQUIRE(lazy.samples().size() == all.size());
+    if (first != nullptr) REQUIRE(first == lazy.samples().data() + first_index);
+  }
+}
+
 TEST_CASE("trajectory: hybrid corner with the paper's limits", "[trajectory]") {
   const Limits lim;  // v 0.33, w pi/4, a 1, alpha pi/2, min radius 0.21
   TrajectoryParams prm;
