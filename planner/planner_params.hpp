@@ -55,6 +55,9 @@ struct ImminentParams {
   /// Resume only onto a trajectory that is collision-free over its whole checked portion (not
   /// only within t_thresh + resume_margin), unless standing where it is would be hit.
   bool resume_feasible_only{false};
+  /// About to be hit whatever it does (standing too): besides backing off straight, drive
+  /// forward, and (hybrid) along arcs either way, evade_distance far; take whichever is hit last.
+  bool escape_arcs{false};
 };
 
 /// Adjust (Sec. III-D1): offset of the population by the robot's deviation from its trajectory.
@@ -127,6 +130,10 @@ void for_each_param(P& p, F&& f) {
     p.imminent.evade_distance);
   f(ParamInfo{"resume_feasible_only", "", "resume only onto a trajectory collision-free over its checked portion", 0, 1},
     p.imminent.resume_feasible_only);
+  f(ParamInfo{"escape_arcs", "",
+              "about to be hit whatever it does: back off, drive on or turn away along arcs, whichever is hit last", 0,
+              1},
+    p.imminent.escape_arcs);
   f(ParamInfo{"adjust_threshold", "m", "adjust: smallest change of the offset that is applied", 0, 10},
     p.adjust.threshold);
   // prediction

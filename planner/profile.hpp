@@ -29,7 +29,8 @@ inline const std::vector<Profile>& profiles() {
         {"margin_growth", 0.05},
         {"heading_weight", 0.3},
         {"clearance_weight", 0.2},
-        {"curve_every_knot", 1}}},
+        {"curve_every_knot", 1},
+        {"escape_arcs", 1}}},
   };
   return p;
 }

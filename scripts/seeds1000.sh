@@ -6,6 +6,7 @@
 # No plots, and the per-run JSON lines and paths are dropped (tens of MB at 9,000 runs).
 #   scripts/seeds1000.sh
 #   RUNS=200 OUT=/tmp/s scripts/seeds1000.sh
+#   PROFILES=tuned scripts/seeds1000.sh      # one profile only
 # Build first (scripts/setup.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,7 +15,7 @@ ramp="${RAMP:-build/ramp}"
 runs="${RUNS:-1000}"
 out="${OUT:-results/seeds1000}"
 . scripts/provenance.sh
-for profile in tuned paper; do
+for profile in ${PROFILES:-tuned paper}; do
   dir="$out/$profile"
   rm -rf "$dir"
   mkdir -p "$(dirname "$dir")"

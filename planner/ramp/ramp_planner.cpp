@@ -23,6 +23,7 @@
 #include "planner/collision_checker.hpp"
 #include "planner/input_checks.hpp"
 #include "planner/population.hpp"
+#include "planner/ramp/escape.hpp"
 #include "planner/rng.hpp"
 
 namespace ramp::planner {
@@ -455,31 +456,27 @@ class RampPlanner::Impl {
     return true;
   }
 
-  /// Back off along the heading by up to evade_distance from where the robot is, staying in
-  /// the planning region (into `evade`).
-  bool build_evade(double t) {
+  /// The escapes of planner/ramp/escape.hpp from where the robot is at t.
+  EscapeParams escape_params() const {
+    EscapeParams e;
+    e.limits = robot.limits;
+    e.distance = params.imminent.evade_distance;
+    e.arcs = params.imminent.escape_arcs;
+    e.hybrid = hybrid();
+    e.box = knot_box;
+    e.dt = params.trajectory.dt;
+    return e;
+  }
+  TrajectoryState state_now(double t) const {
     TrajectoryState s = to_trajectory_state(odom);
     s.t = t;
-    const Vec2 back(-std::cos(s.theta), -std::sin(s.theta));
-    double d = params.imminent.evade_distance;
-    // Largest distance along `back` that keeps the centre in the knots' box.
-    for (int i = 0; i < 2; ++i) {
-      const double p = s.position()[i];
-      if (back[i] > 1e-9) d = std::min(d, (knot_box.hi[i] - p) / back[i]);
-      else if (back[i] < -1e-9) d = std::min(d, (knot_box.lo[i] - p) / back[i]);
-    }
-    if (d < 0.05) return false;
-    ProfileInput in;
-    in.v0 = s.v;
-    in.pt = -d;
-    in.vmax = robot.limits.v;
-    in.amax = robot.limits.a;
-    Profile1D p;
-    if (compute_profile(in, p) != ProfileStatus::ok) return false;
-    evade.reset(s);
-    evade.add_straight(s.position(), Vec2(std::cos(s.theta), std::sin(s.theta)), p);
-    evade.finish(params.trajectory.dt);
-    return true;
+    return s;
+  }
+  /// Back off along the heading by up to evade_distance (into `evade`).
+  bool build_evade(double t) { return back_off(state_now(t), escape_params(), evade); }
+  /// The escape hit last within the horizon (into `evade`), its first collision.
+  double build_escape(double t, double horizon) {
+    return best_escape(state_now(t), horizon, escape_params(), obstacles, query, evade);
   }
 
   /// First predicted collision of the robot standing where its odometry puts it, within
@@ -547,6 +544,10 @@ Status RampPlanner::sense(double t, const std::vector<ObstacleObservation>& obst
       if (m.standing_collision(t, horizon) > tc) {
         m.paused = true;
         m.t_pause = t;
+      } else if (m.params.imminent.escape_arcs && m.params.imminent.evade_distance > 0.0 &&
+                 m.build_escape(t, horizon) > tc) {
+        m.paused = m.evading = true;  // escape now, then decide as a paused robot does
+        m.t_pause = t;
       }
     }
     if (!m.paused && !m.reprepared && std::isfinite(m.next_cc) && first <= checked) {
@@ -570,8 +571,17 @@ Status RampPlanner::sense(double t, const std::vector<ObstacleObservation>& obst
                               : -kInf;
     double back_off = -kInf;
     if (danger && m.params.imminent.evade_distance > 0.0) {
-      if (!(m.evading && t < m.evade.end_time())) m.evading = m.build_evade(t);
+      const bool under_way = m.evading && t < m.evade.end_time();
+      if (!under_way && !m.params.imminent.escape_arcs) m.evading = m.build_evade(t);
       if (m.evading) back_off = first_collision(m.evade, t, t + horizon, m.obstacles, m.query);
+      if (m.params.imminent.escape_arcs && !(m.evading && under_way && back_off == kInf)) {
+        // The escape under way while it stays clear, else the one hit last, that one included.
+        const Trajectory current = m.evade;
+        const double escape = m.build_escape(t, horizon);
+        if (m.evading && under_way && back_off >= escape) m.evade = current;
+        else back_off = escape;
+        m.evading = back_off > -kInf;
+      }
     }
     // Clear: nothing within the horizon, and (unless standing is in danger) nothing on the
     // checked portion either, so that the robot does not resume into a collision just beyond it.
