@@ -610,7 +610,13 @@ Status RampPlanner::plan(double t, const BodyState& odometry) {
     m.replan_from_standing(t);
   } else {
     m.adjust(t);
-    if (!std::isfinite(m.next_cc)) return Status::ok;  // final approach: nothing left to switch to
+    if (!std::isfinite(m.next_cc)) {
+      // Final approach: nothing left to switch to. But adjust's offsets move the trajectory's
+      // end as well: once it has ended outside the goal region, start again from where the
+      // robot stands.
+      if (t < m.exec.end_time() + m.params.control.min_period) return Status::ok;
+      m.board(t);
+    }
   }
   m.modify(t);
   return m.paused ? Status::paused : Status::ok;
