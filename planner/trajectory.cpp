@@ -233,13 +233,18 @@ bool Trajectory::sample_next() const {
   return false;
 }
 
+double Trajectory::next_sample_time() const {
+  return next_k_ <= last_k_ ? start_.t + static_cast<double>(next_k_) * dt_ : end_time_;
+}
+
 void Trajectory::sample_until(double t_b) const {
-  while (!complete_) {
-    // The next sample's time: k dt, or the end's once they are done.
-    const double t = next_k_ <= last_k_ ? start_.t + static_cast<double>(next_k_) * dt_ : end_time_;
-    if (t > t_b) return;
-    sample_next();
-  }
+  while (!complete_ && next_sample_time() <= t_b) sample_next();
+}
+
+std::size_t Trajectory::index_at(double t_a) const {
+  const auto lo = std::lower_bound(samples_.begin(), samples_.end(), t_a,
+                                   [](const TrajectoryState& s, double t) { return s.t < t; });
+  return static_cast<std::size_t>(lo - samples_.begin());
 }
 
 void Trajectory::translate(const Vec2& d) {
@@ -262,36 +267,24 @@ void Trajectory::translate(const Vec2& d) {
 
 SampleRange Trajectory::samples_between(double t_a, double t_b) const {
   sample_until(t_b);
-  const auto lo = std::lower_bound(samples_.begin(), samples_.end(), t_a,
-                                   [](const TrajectoryState& s, double t) { return s.t < t; });
-  const auto hi = std::upper_bound(lo, samples_.end(), t_b,
-                                   [](double t, const TrajectoryState& s) { return t < s.t; });
-  const TrajectoryState* base = samples_.data();
-  return {base + (lo - samples_.begin()), base + (hi - samples_.begin())};
+  return samples_up_to(index_at(t_a), samples_.size(), t_b);
 }
 
 std::size_t Trajectory::first_sample_at(double t_a) const {
   make_room();
   sample_until(t_a);  // then the first at or after t_a is computed, or is the next
-  const auto lo = std::lower_bound(samples_.begin(), samples_.end(), t_a,
-                                   [](const TrajectoryState& s, double t) { return s.t < t; });
-  return static_cast<std::size_t>(lo - samples_.begin());
+  return index_at(t_a);
 }
 
 SampleRange Trajectory::samples_up_to(std::size_t first, std::size_t n, double t_b) const {
-  // At least first + n samples (or all), then cut at t_b.
   make_room();
-  while (samples_.size() < first + n && !complete_) {
-    const double t = next_k_ <= last_k_ ? start_.t + static_cast<double>(next_k_) * dt_ : end_time_;
-    if (t > t_b) break;
-    sample_next();
-  }
+  while (samples_.size() < first + n && !complete_ && next_sample_time() <= t_b) sample_next();
+  // Of samples [first, first + n) those there are, cut at t_b.
+  const auto lo = samples_.begin() + static_cast<long>(std::min(first, samples_.size()));
+  const auto hi = std::upper_bound(lo, samples_.begin() + static_cast<long>(std::min(first + n, samples_.size())),
+                                   t_b, [](double t, const TrajectoryState& s) { return t < s.t; });
   const TrajectoryState* base = samples_.data();
-  std::size_t hi = std::min(samples_.size(), first + n);
-  if (first >= hi) return {base + std::min(first, samples_.size()), base + std::min(first, samples_.size())};
-  const auto end = std::upper_bound(samples_.begin() + static_cast<long>(first), samples_.begin() + static_cast<long>(hi),
-                                    t_b, [](double t, const TrajectoryState& s) { return t < s.t; });
-  return {base + first, base + (end - samples_.begin())};
+  return {base + (lo - samples_.begin()), base + (hi - samples_.begin())};
 }
 
 }  // namespace ramp::planner

@@ -121,6 +121,10 @@ class Trajectory {
   Segment& push(SegmentType type, double duration);
   /// Compute the samples with t <= t_b not computed yet (the samples at k dt, then the end's).
   void sample_until(double t_b) const;
+  /// Time of the next sample to compute: k dt, or the end's once those are done [s].
+  double next_sample_time() const;
+  /// Index of the first computed sample at or after t_a.
+  std::size_t index_at(double t_a) const;
   /// The sample at start_time() + k dt into out (only its position: positions_only), walking
   /// the segments from seg at profile phase `phase` (both updated; times increase).
   void eval_sample(long k, std::size_t& seg, int& phase, bool positions_only, TrajectoryState& out) const;

@@ -109,6 +109,7 @@ class RampPlanner::Impl {
   bool window_at_rest{false};           ///< exec stops (to turn in place) at window_to
   Trajectory standing;                  ///< a robot that stays where it is (pause decisions)
   Trajectory evade;                     ///< backing off while paused
+  Trajectory scratch_escape;            ///< an escape that may replace evade
   bool evading{false};
 
   bool hybrid() const { return is_hybrid; }
@@ -474,9 +475,9 @@ class RampPlanner::Impl {
   }
   /// Back off along the heading by up to evade_distance (into `evade`).
   bool build_evade(double t) { return back_off(state_now(t), escape_params(), evade); }
-  /// The escape hit last within the horizon (into `evade`), its first collision.
-  double build_escape(double t, double horizon) {
-    return best_escape(state_now(t), horizon, escape_params(), obstacles, query, evade);
+  /// The escape hit last within the horizon (into `out`), its first collision.
+  double build_escape(double t, double horizon, Trajectory& out) {
+    return best_escape(state_now(t), horizon, escape_params(), obstacles, query, out);
   }
 
   /// First predicted collision of the robot standing where its odometry puts it, within
@@ -545,7 +546,7 @@ Status RampPlanner::sense(double t, const std::vector<ObstacleObservation>& obst
         m.paused = true;
         m.t_pause = t;
       } else if (m.params.imminent.escape_arcs && m.params.imminent.evade_distance > 0.0 &&
-                 m.build_escape(t, horizon) > tc) {
+                 m.build_escape(t, horizon, m.evade) > tc) {
         m.paused = m.evading = true;  // escape now, then decide as a paused robot does
         m.t_pause = t;
       }
@@ -571,15 +572,19 @@ Status RampPlanner::sense(double t, const std::vector<ObstacleObservation>& obst
                               : -kInf;
     double back_off = -kInf;
     if (danger && m.params.imminent.evade_distance > 0.0) {
+      // The escape under way while it stays clear; else backing off, or with escape_arcs the
+      // escape hit last, the one under way included.
       const bool under_way = m.evading && t < m.evade.end_time();
-      if (!under_way && !m.params.imminent.escape_arcs) m.evading = m.build_evade(t);
-      if (m.evading) back_off = first_collision(m.evade, t, t + horizon, m.obstacles, m.query);
-      if (m.params.imminent.escape_arcs && !(m.evading && under_way && back_off == kInf)) {
-        // The escape under way while it stays clear, else the one hit last, that one included.
-        const Trajectory current = m.evade;
-        const double escape = m.build_escape(t, horizon);
-        if (m.evading && under_way && back_off >= escape) m.evade = current;
-        else back_off = escape;
+      if (under_way) back_off = first_collision(m.evade, t, t + horizon, m.obstacles, m.query);
+      if (!m.params.imminent.escape_arcs) {
+        if (!under_way && (m.evading = m.build_evade(t)))
+          back_off = first_collision(m.evade, t, t + horizon, m.obstacles, m.query);
+      } else if (back_off != kInf) {
+        const double escape = m.build_escape(t, horizon, m.scratch_escape);
+        if (!under_way || escape > back_off) {
+          std::swap(m.evade, m.scratch_escape);
+          back_off = escape;
+        }
         m.evading = back_off > -kInf;
       }
     }
