@@ -194,6 +194,8 @@ void for_each_param(P& p, F&& f) {
     p.trajectory.slow_curves);
   f(ParamInfo{"curve_every_knot", "", "curve through every knot where a corner fits, not only the first (hybrid)", 0, 1},
     p.trajectory.curve_every_knot);
+  f(ParamInfo{"skip_tight_knots", "", "hybrid switches: aim past a first knot too sharp for any curve instead of stopping there", 0, 1},
+    p.trajectory.skip_tight_knots);
   f(ParamInfo{"heading_tolerance", "rad", "headings closer than this need no transition", 0, pi},
     p.trajectory.heading_tolerance);
   // tracking controller

@@ -30,7 +30,8 @@ inline const std::vector<Profile>& profiles() {
         {"heading_weight", 0.3},
         {"clearance_weight", 0.2},
         {"curve_every_knot", 1},
-        {"escape_arcs", 1}}},
+        {"escape_arcs", 1},
+        {"skip_tight_knots", 1}}},
   };
   return p;
 }

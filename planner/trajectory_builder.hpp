@@ -33,6 +33,7 @@ struct TrajectoryParams {
   int transition_m{5};                 ///< build_transition: number m of steps of the control cycle (the planner's default) [-]
   bool slow_curves{true};              ///< false: the paper's test, a curve must allow w <= w_max at full speed; true (default): drive tighter curves slower (check_curve) [-]
   bool curve_every_knot{false};        ///< true: after the first corner, a corner curve at every further knot where one fits (lambda search), so the run stops only at the goal or at a knot too sharp for any curve; false (default): the paper's, the holonomic remainder after K2 [-]
+  bool skip_tight_knots{false};        ///< true: a switch whose first knot K1' is too sharp for any corner curve aims past it (K2', or further while the next is too sharp as well) rather than stopping there to turn in place, when that is feasible; false (default): the paper's, stop at K1' [-]
   double heading_tolerance{1e-3};      ///< headings closer than this match: no transition, no rotation [rad]
   double knot_tolerance{1e-6};         ///< K0 must lie this close to the start position [m]
   double min_segment_length{1e-6};     ///< knots closer than this to the previous one are skipped [m]
@@ -92,7 +93,9 @@ BuildStatus build_hybrid(const Path& path, const TrajectoryState& start, const L
 /// heading at t_k points along the line (current straight through K0'), X1 = K0' (a corner rounding
 /// there); a robot already on the line needs no Cs. Steps where current turns in place or reverses
 /// are skipped. No feasible k: no_switch. A C' infeasible for every lambda: stop_at_knot (Cs and a
-/// straight to K1', turn in place). out must not be current.
+/// straight to K1', turn in place); with skip_tight_knots the knots no corner fits at are
+/// dropped first (out's knots are the rest) and stop_at_knot is only the fallback. out must not be
+/// current.
 BuildStatus build_transition(const Trajectory& current, double t_from, double t_to, int m, const Path& target,
                              const Limits& limits, const TrajectoryParams& params, Trajectory& out,
                              double& t_switch);

@@ -119,6 +119,30 @@ bool valid_transition_input(const Trajectory& current, double t_from, double t_t
          t_from >= current.start_time() - 1e-9;
 }
 
+/// The first feasible step of the transition onto `target` (latest first), into out.
+BuildStatus transition_onto(const Trajectory& current, double t_from, double t_to, int m, const Path& target,
+                            const Target& tg, const Limits& limits, const TrajectoryParams& params,
+                            Trajectory& out, double& t_switch) {
+  SpeedChain chain;
+  for (int k = m; k >= 1; --k) {
+    const double t_k = step_time(t_from, t_to, m, k);
+    int corner = -1;
+    RunEnd end;
+    if (!plan_step(current, t_k, target, tg, limits, params, chain, corner, end)) continue;
+    const Knots& kn = target.knots;
+    const TrajectoryState s0 = current.state_at(t_from);
+    out.reset(s0);
+    out.set_knots(kn);
+    out.set_heading_change(std::abs(wrap_angle(heading_of(tg.g) - s0.theta)));
+    out.append_portion(current, t_from, t_k);
+    append_run(out, chain, kn, end, limits, params);
+    out.finish(params.dt);
+    t_switch = t_k;
+    return (tg.has_k2 && corner < 0) ? BuildStatus::stop_at_knot : BuildStatus::ok;
+  }
+  return BuildStatus::no_switch;
+}
+
 }  // namespace
 
 bool transition_step_feasible(const Trajectory& current, double t_from, double t_to, int m, int k,
@@ -139,24 +163,22 @@ BuildStatus build_transition(const Trajectory& current, double t_from, double t_
     return BuildStatus::invalid_input;
   Target tg;
   if (!make_target(target, limits, params, tg)) return BuildStatus::invalid_input;
-  SpeedChain chain;
-  for (int k = m; k >= 1; --k) {
-    const double t_k = step_time(t_from, t_to, m, k);
-    int corner = -1;
-    RunEnd end;
-    if (!plan_step(current, t_k, target, tg, limits, params, chain, corner, end)) continue;
-    const Knots& kn = target.knots;
-    const TrajectoryState s0 = current.state_at(t_from);
-    out.reset(s0);
-    out.set_knots(kn);
-    out.set_heading_change(std::abs(wrap_angle(heading_of(tg.g) - s0.theta)));
-    out.append_portion(current, t_from, t_k);
-    append_run(out, chain, kn, end, limits, params);
-    out.finish(params.dt);
-    t_switch = t_k;
-    return (tg.has_k2 && corner < 0) ? BuildStatus::stop_at_knot : BuildStatus::ok;
+  if (params.skip_tight_knots && tg.has_k2 && tg.corners == 0) {
+    // Aim past K1' (and the knots too close before it), and past the next while no corner fits
+    // there either. Stopping at K1' to turn is the fallback.
+    Path past{target.knots};
+    Target tp;
+    std::size_t j1 = tg.j1;
+    bool made = true;
+    do {
+      past.knots.erase(past.knots.begin() + 1, past.knots.begin() + static_cast<std::ptrdiff_t>(j1) + 1);
+      made = make_target(past, limits, params, tp);
+      j1 = tp.j1;
+    } while (made && tp.has_k2 && tp.corners == 0);
+    if (made && transition_onto(current, t_from, t_to, m, past, tp, limits, params, out, t_switch) == BuildStatus::ok)
+      return BuildStatus::ok;
   }
-  return BuildStatus::no_switch;
+  return transition_onto(current, t_from, t_to, m, target, tg, limits, params, out, t_switch);
 }
 
 }  // namespace ramp::planner

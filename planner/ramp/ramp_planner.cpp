@@ -142,6 +142,8 @@ class RampPlanner::Impl {
                                               robot.limits, params.trajectory, m.trajectory, t_switch);
       m.switchable = st == BuildStatus::ok || (st == BuildStatus::stop_at_knot && params.control.knot_stops);
       m.t_switch = t_switch;
+      // A switch past knots too sharp to curve through (skip_tight_knots) drops them from the path.
+      if (m.switchable && m.trajectory.knots().size() < m.knots.size()) m.knots = m.trajectory.knots();
       return;
     }
     m.t_switch = window_to;

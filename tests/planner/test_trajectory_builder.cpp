@@ -560,3 +560,74 @@ TEST_CASE("trajectory: random transitions pick the latest feasible step", "[traj
   WARN("transition (slow_curves " << prm.slow_curves << "): ok " << n_ok << ", stop_at_knot " << n_stop
                                   << ", no_switch " << n_none << ", switched before the last step " << n_earlier);
 }
+
+TEST_CASE("trajectory: skip_tight_knots aims past a first knot no curve fits, changing nothing else", "[trajectory][random]") {
+  const Limits lim;
+  TrajectoryParams off;
+  off.curve_every_knot = GENERATE(false, true);
+  TrajectoryParams on = off;
+  on.skip_tight_knots = true;
+  Rng rng(31415);
+  Trajectory cur, out_off, out_on;
+  int n_skipped = 0, n_still_stop = 0, n_same = 0;
+  int failures = 0;
+  for (int i = 0; i < 3000 && failures < 10; ++i) {
+    const Vec2 start(rng.uniform(0.0, 3.5), rng.uniform(0.0, 3.5));
+    const Path p = random_path(rng, start);
+    const TrajectoryState s0 = state(0.0, start.x(), start.y(), p.segment_heading(0), rng.uniform(0.0, lim.v));
+    if (build_hybrid(p, s0, lim, off, cur) != BuildStatus::ok) continue;
+    const double t_from = rng.uniform(0.0, 0.6) * cur.duration();
+    const double t_to = t_from + rng.uniform(1.2, 1.6);
+    // Targets whose K1' is close (0.05 .. 0.4 m): often too near for any corner.
+    Path target = random_path(rng, cur.state_at(t_to).position());
+    if (target.knots.size() >= 3) {
+      const Vec2 d = target.knots[1] - target.knots[0];
+      target.knots[1] = target.knots[0] + d / d.norm() * rng.uniform(0.05, 0.4);
+    }
+    double ts_off = -1.0, ts_on = -1.0;
+    const BuildStatus st_off = build_transition(cur, t_from, t_to, 5, target, lim, off, out_off, ts_off);
+    const BuildStatus st_on = build_transition(cur, t_from, t_to, 5, target, lim, on, out_on, ts_on);
+    std::ostringstream err;
+    err << std::setprecision(17);
+    if (st_off == BuildStatus::ok || st_on == st_off) {
+      // A first knot that takes a curve, or nothing feasible past it: as without skipping.
+      ++(st_off == BuildStatus::ok ? n_same : n_still_stop);
+      if (st_on != st_off) err << " status " << to_string(st_on) << " instead of " << to_string(st_off) << ";";
+      else if (st_on != BuildStatus::no_switch &&
+               (ts_on != ts_off || out_on.end_time() != out_off.end_time() || out_on.knots() != out_off.knots()))
+        err << " a different trajectory;";
+    } else if (st_on != BuildStatus::ok) {
+      err << " status " << to_string(st_on) << " instead of " << to_string(st_off) << ";";
+    } else {
+      ++n_skipped;
+      // Its knots: the target's without some after K0', the goal kept.
+      const Knots& k = out_on.knots();
+      if (k.size() >= target.knots.size() || k.front() != target.knots.front() || k.back() != target.knots.back())
+        err << " knots not a shortened target;";
+      std::size_t j = 0;
+      for (const Vec2& x : target.knots) j += j < k.size() && x == k[j];
+      if (j != k.size()) err << " knots not in the target's order;";
+      if (ts_on < t_from || ts_on > t_to) err << " switch time " << ts_on << " outside the cycle;";
+      test::CheckOptions o;
+      o.check_goal = true;
+      o.goal = target.knots.back();
+      o.heading_jump = on.heading_tolerance + 1e-9;
+      o.nonholonomic_strict = true;  // no stop, no turn in place until the run ends
+      o.nh_begin = ts_on;
+      if (on.curve_every_knot) o.max_curves = static_cast<int>(p.knots.size() + target.knots.size());
+      err << test::check_trajectory(out_on, lim, o);
+      const TrajectoryState sw = cur.state_at(ts_on), so = out_on.state_at(ts_on + 1e-12);
+      if ((sw.position() - so.position()).norm() > 1e-9) err << " switch state differs;";
+    }
+    if (!err.str().empty()) {
+      ++failures;
+      FAIL_CHECK("case " << i << ": current " << describe(p, s0) << "; target " << describe(target, cur.state_at(t_to))
+                         << ":" << err.str());
+    }
+  }
+  CHECK(failures == 0);
+  CHECK(n_skipped > 50);
+  CHECK(n_same > 100);
+  WARN("skip_tight_knots (curve_every_knot " << off.curve_every_knot << "): aimed past " << n_skipped
+                                              << ", as without (no curve at K1') " << n_still_stop << ", unchanged (a curve at K1') " << n_same);
+}

@@ -44,7 +44,7 @@ TEST_CASE("golden trace hash of the paper scenario with the RAMP-H planner", "[d
 
 TEST_CASE("golden trace hash of the tuned profile", "[determinism]") {
   const auto r = run_scenario(load("paper-three-dynamic.yaml", {"planner.profile=tuned"}));
-  CHECK(r.summary.trace_hash == "30dc0b4724c08024");
+  CHECK(r.summary.trace_hash == "f1f42903ee2c1691");
   const auto h = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=holonomic", "planner.profile=tuned"}));
   CHECK(h.summary.trace_hash == "78d01bc22d682a74");
 }
