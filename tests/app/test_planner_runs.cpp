@@ -118,9 +118,12 @@ TEST_CASE("runs are deterministic per seed in both modes", "[planner][e2e]") {
 TEST_CASE("a trajectory that ends outside the goal region is replanned, not waited on", "[planner][e2e]") {
   // Adjust's offsets move a trajectory's end with the rest of it. On these seeds (profile tuned)
   // the last trajectory ended 0.20-0.28 m from the goal, just outside its 0.2 m tolerance, and
-  // the robot stood there until the run's timeout: nothing was left to switch to.
+  // the robot stood there until the run's timeout: nothing was left to switch to. Without
+  // skip_tight_knots, added to the profile later, so that the runs stay those of the failure.
   TempDir d;
-  const auto rows = batch(d, "scenarios/paper-three-dynamic.yaml --seeds 1885-1887 --modes hybrid --set planner.profile=tuned",
+  const auto rows = batch(d,
+                          "scenarios/paper-three-dynamic.yaml --seeds 1885-1887 --modes hybrid --set planner.profile=tuned "
+                          "--set planner.skip_tight_knots=false",
                           3);
   for (const auto& row : rows) {
     INFO("seed " << row["seed"] << ": " << row["outcome"] << ", " << row["goal_error"] << " m from the goal");
