@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "planner/planner_params.hpp"
+
 namespace ramp::planner {
 
 struct Profile {
@@ -23,11 +25,12 @@ struct Profile {
 inline const std::vector<Profile>& profiles() {
   static const std::vector<Profile> p{
       {"paper", "the defaults: the paper's population of 3 and 3 children a planning cycle", {}},
-      {"tuned", "the search sized to the planning cycle's compute (p99 about 1 ms on 2 cores)",
+      {"tuned", "the search sized to the planning cycle's compute (p99 about 1 ms on 2 cores), obstacles predicted straight ahead",
        {{"population", 32},
         {"children_per_cycle", 40},
         {"margin_growth", 0.05},
-        {"heading_weight", 0.3},
+        {"heading_weight", 0.05},
+        {"prediction_w_eps", 100},
         {"clearance_weight", 0.2},
         {"curve_every_knot", 1},
         {"escape_arcs", 1},
@@ -44,6 +47,17 @@ inline const Profile* find_profile(const std::string& name) {
   for (const Profile& p : profiles())
     if (name == p.name) return &p;
   return nullptr;
+}
+
+/// Set profile `profile`'s keys in `params` (a PlannerParams), but not those for which
+/// keep(info) is true (a key given later than the profile).
+template <class P, class Keep>
+void apply_profile(const Profile& profile, P& params, Keep&& keep) {
+  for_each_param(params, [&](const ParamInfo& info, auto& field) {
+    if (keep(info)) return;
+    for (const auto& [key, value] : profile.values)
+      if (std::string(key) == info.key) field = static_cast<std::decay_t<decltype(field)>>(value);
+  });
 }
 
 }  // namespace ramp::planner

@@ -315,6 +315,9 @@ class RampPlanner::Impl {
     }
     for (std::size_t i = first; i < k.size(); ++i)
       if (i + 1 == k.size() || (k[i] - out.back()).norm() >= params.modify.min_knot_spacing) out.push_back(k[i]);
+    // Every path ends at the goal, which stays where it is: adjust's offsets move the executing
+    // trajectory's knots with it, and would otherwise carry the goal along, one switch at a time.
+    out.back() = task.goal;
     return out;
   }
 

@@ -46,7 +46,7 @@ const char* const kPaperScenarios =
 TEST_CASE("hybrid reaches the goal of the paper's scenarios without collision and passes an obstacle that stops",
           "[planner][e2e]") {
   TempDir d;
-  const auto rows = batch(d, std::string(kPaperScenarios) + "scenarios/stop-on-path.yaml --seeds 3-8 --modes hybrid",
+  const auto rows = batch(d, std::string(kPaperScenarios) + "scenarios/stop-on-path.yaml --seeds 3-8 --modes hybrid --set planner.profile=tuned",
                           4 * 6);
   for (const auto& row : rows) {
     INFO(row["scenario"] << " seed " << row["seed"] << ": " << row["outcome"]);

@@ -37,16 +37,16 @@ TEST_CASE("golden trace hash of the paper scenario with the RAMP-H planner", "[d
   // The planner's golden: update only for a deliberate change of the planner's behaviour.
   // The defaults (profile paper) are also the runs of results/paper/.
   const auto r = run_scenario(load("paper-three-dynamic.yaml"));
-  CHECK(r.summary.trace_hash == "1a19292938e0e0c4");
+  CHECK(r.summary.trace_hash == "1d4696ab674f0afe");
   const auto h = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=holonomic"}));
   CHECK(h.summary.trace_hash == "6da0ed9d100b3b98");
 }
 
 TEST_CASE("golden trace hash of the tuned profile", "[determinism]") {
   const auto r = run_scenario(load("paper-three-dynamic.yaml", {"planner.profile=tuned"}));
-  CHECK(r.summary.trace_hash == "f1f42903ee2c1691");
+  CHECK(r.summary.trace_hash == "0ab965f6860f598f");
   const auto h = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=holonomic", "planner.profile=tuned"}));
-  CHECK(h.summary.trace_hash == "78d01bc22d682a74");
+  CHECK(h.summary.trace_hash == "49147a91f3a012d1");
 }
 
 TEST_CASE("a profile sets its keys unless a key is given later", "[determinism]") {
@@ -55,7 +55,9 @@ TEST_CASE("a profile sets its keys unless a key is given later", "[determinism]"
   CHECK(tuned.planner.population == 32);
   CHECK(tuned.planner.modify.children_per_cycle == 40);
   CHECK(tuned.planner.collision.margin_growth == 0.05);
-  CHECK(tuned.planner.cost.heading_weight == 0.3);
+  CHECK(tuned.planner.cost.heading_weight == 0.05);
+  CHECK(tuned.planner.prediction.w_eps == 100.0);
+  CHECK(load("paper-three-dynamic.yaml").planner.prediction.w_eps == 0.1);
   CHECK(tuned.planner.cost.clearance_weight == 0.2);
   CHECK(tuned.planner.trajectory.curve_every_knot);
   CHECK_FALSE(load("paper-three-dynamic.yaml").planner.trajectory.curve_every_knot);

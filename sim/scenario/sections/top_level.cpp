@@ -35,11 +35,9 @@ std::optional<Scenario> read_scenario(Checker& c, const yaml::Node& root) {
     if (const planner::Profile* profile = ok && given && planner::profile_applies_to(s.planner.mode)
                                               ? planner::find_profile(s.planner.profile)
                                               : nullptr)
-      planner::for_each_param(s.planner, [&](const planner::ParamInfo& info, auto& field) {
+      planner::apply_profile(*profile, s.planner, [&](const planner::ParamInfo& info) {
         const yaml::Node* key = Checker::get(f, info.key).node;
-        if (key && key->mark.source >= given->mark.source) return;
-        for (const auto& [key, value] : profile->values)
-          if (std::string(key) == info.key) field = static_cast<std::decay_t<decltype(field)>>(value);
+        return key && key->mark.source >= given->mark.source;
       });
     const planner::PlannerEntry* e = planner::find_planner(s.planner.mode);
     if (ok && e && !e->make) {
