@@ -8,7 +8,9 @@
 # RAMP-H runs with the paper's settings (planner.profile paper, the defaults: a population of
 # 3); the planners compared on the same seeds, RAMP-H with the profile tuned, with the
 # clairvoyant bound (results/compare/):
-#   PROFILE=tuned MODES=hybrid,holonomic,dwa,ompl,oracle OUT=results/compare scripts/reproduce_paper.sh
+#   PROFILE=tuned SETS=planner.prediction_w_eps=100 MODES=hybrid,holonomic,dwa,ompl,oracle OUT=results/compare scripts/reproduce_paper.sh
+# (SETS: more --set KEY=VALUE for every mode, space-separated; there, every planner predicts
+# the obstacles straight ahead, as the profile tuned has RAMP-H do.)
 # RAMP_COMMIT names the commit the binary was built from (scripts/provenance.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,6 +23,7 @@ profile="${PROFILE:-paper}"
 args=(batch scenarios/paper-three-dynamic.yaml scenarios/paper-one-dynamic.yaml
       scenarios/paper-two-dynamic-one-static.yaml --runs "$runs" --modes "$modes"
       --set "planner.profile=$profile" --out "$out")
+for kv in ${SETS:-}; do args+=(--set "$kv"); done
 if [ -n "${JOBS:-}" ]; then args+=(--jobs "$JOBS"); fi
 
 . scripts/provenance.sh
