@@ -8,6 +8,7 @@
 // the file, or by a --set after the profile's --set).
 
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 

@@ -16,7 +16,6 @@ namespace {
 
 struct Outcome {
   bool goal_reached{false};
-  double t{0.0};
   double distance{0.0};  ///< from the goal at the end [m]
 };
 
@@ -37,7 +36,6 @@ Outcome lagging_run(const PlannerParams& params, bool hybrid, double slip, std::
     if (k % 7 == 0) p.sense(t, none);
     if (k % 5 == 0 && p.plan(t, s) == Status::goal_reached) {
       out.goal_reached = true;
-      out.t = t;
       break;
     }
     if (t >= p.next_control_time() - 1e-9) p.control(t, s);
