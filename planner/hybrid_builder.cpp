@@ -14,10 +14,12 @@ namespace {
 using namespace detail;
 
 /// Straight from -> X0, corner at k[i1] (lambda search), straight X2 -> k[i2] ending at rest (or
-/// the curved run on, see plan_run_end), the holonomic remainder; entered at speed v along
-/// from -> k[i1]. Appended on success.
+/// the curved run on, see plan_run_end), the holonomic remainder; after the pieces already in
+/// chain (none, or an arc turn ending at `from`), entered at speed v at the chain's start (along
+/// from -> k[i1] when it is empty). Appended on success.
 bool append_corner_run(Trajectory& out, const Vec2& from, double v, const Knots& k, std::size_t i1, std::size_t i2,
                        const Limits& limits, const TrajectoryParams& prm, SpeedChain& chain) {
+  const int base = chain.size();
   const int last = last_lambda_try(prm);
   if (last < 0) return false;
   // The largest legs first: if even they are too tight, no lambda is feasible.
@@ -30,7 +32,7 @@ bool append_corner_run(Trajectory& out, const Vec2& from, double v, const Knots&
     const BezierCurve c = place_corner(from, k[i1], k[i2], lambda);
     const CurveCheck kc = check_curve(c, limits, prm.slow_curves);
     if (!kc.feasible) continue;
-    chain.clear();
+    chain.truncate(base);
     chain.add_straight(from, c.x0);
     chain.add_curve(c, kc);
     RunEnd end;
@@ -55,14 +57,41 @@ void append_straight_to_rest(Trajectory& out, const Vec2& pos, double v, const V
 /// Heading already along pos -> k[i1]: corner at k[i1] and the holonomic remainder.
 BuildStatus append_matched(Trajectory& out, const Vec2& pos, double v, const Knots& k, std::size_t i1,
                            std::size_t i2, const Limits& limits, const TrajectoryParams& prm, SpeedChain& chain) {
+  chain.clear();
   if (i2 >= k.size()) {  // one segment left: straight to the goal, ending at rest
     append_straight_to_rest(out, pos, v, k[i1], limits);
     return BuildStatus::ok;
   }
   if (append_corner_run(out, pos, v, k, i1, i2, limits, prm, chain)) return BuildStatus::ok;
   append_straight_to_rest(out, pos, v, k[i1], limits);  // no feasible corner: stop and turn at K1
-  append_holonomic(out, k[i1], heading_of(k[i1] - pos), 0.0, k, i2, limits, prm);
+  append_remainder(out, k[i1], heading_of(k[i1] - pos), k, i2, limits, prm);
   return BuildStatus::stop_at_knot;
+}
+
+/// arc_turns, where no transition fits: slowed along the heading to the arc's speed (w_max R),
+/// an arc of the turning radius R until the heading points at K1, then as append_matched. False
+/// (nothing appended) when no arc ends farther than min_segment_length from K1 or the speeds fail.
+bool append_arc_turn(Trajectory& out, const Vec2& pos, double theta, double v, const Knots& k, std::size_t i1,
+                     std::size_t i2, const Limits& limits, const TrajectoryParams& prm, SpeedChain& chain,
+                     BuildStatus& status) {
+  const double radius = limits.min_radius;
+  const double v_arc = std::min(limits.v, limits.w * radius);
+  const double slow = v > v_arc ? (v * v - v_arc * v_arc) / (2.0 * limits.a) : 0.0;  // [m]
+  const Vec2 a = pos + unit(theta) * slow;
+  ArcTurn arc;
+  if (!arc_toward(a, theta, k[i1], radius, arc) || !((k[i1] - arc.end).norm() > prm.min_segment_length)) return false;
+  chain.clear();
+  chain.add_straight(pos, a);
+  chain.add_arc(a, theta, arc.curvature, arc.length);
+  status = BuildStatus::ok;
+  if (i2 < k.size() && append_corner_run(out, arc.end, v, k, i1, i2, limits, prm, chain)) return true;
+  chain.truncate(2);  // no corner at K1 (or the goal): straight to K1, ending at rest
+  chain.add_straight(arc.end, k[i1]);
+  if (!chain.plan(v, 0.0, limits)) return false;
+  chain.append_to(out, limits);
+  append_remainder(out, k[i1], heading_of(k[i1] - arc.end), k, i2, limits, prm);
+  if (i2 < k.size()) status = BuildStatus::stop_at_knot;
+  return true;
 }
 
 /// Fig. 1c: straight along the heading to X0 of Cs, Cs at P onto P -> K1, then the corner at K1
@@ -91,7 +120,7 @@ bool append_transition(Trajectory& out, const Vec2& pos, double theta, double v,
       chain.add_straight(cs.x2, k[i1]);
       if (!chain.plan(v, 0.0, limits)) continue;
       chain.append_to(out, limits);
-      append_holonomic(out, k[i1], heading_of(g), 0.0, k, i2, limits, prm);
+      append_remainder(out, k[i1], heading_of(g), k, i2, limits, prm);
       return true;
     }
     // Tries whose corner begins after Cs ends: legs (1 - lambda) min(lg, l2) <= lg - hs.
@@ -151,6 +180,8 @@ BuildStatus build_hybrid(const Path& path, const TrajectoryState& start, const L
       status = BuildStatus::ok;
     } else if (append_transition(out, pos, theta, v, k, i1, i2, false, limits, params, chain)) {
       status = i2 < k.size() ? BuildStatus::stop_at_knot : BuildStatus::ok;  // no corner fits at K1
+    } else if (params.arc_turns && append_arc_turn(out, pos, theta, v, k, i1, i2, limits, params, chain, status)) {
+      // an arc of the turning radius onto K1 (status set by it)
     } else {
       // No transition: brake to rest along the heading, turn in place to K1, continue matched.
       status = BuildStatus::rotate_at_start;

@@ -106,22 +106,76 @@ void append_rest_to_rest(Trajectory& out, const Vec2& from, const Vec2& to, cons
   out.add_straight(from, d / len, p);
 }
 
+double append_holonomic_leg(Trajectory& out, const Vec2& pos, double theta, double w0, const Vec2& to,
+                            const Limits& limits, const TrajectoryParams& params) {
+  const double heading = heading_of(to - pos);
+  const double dtheta = wrap_angle(heading - theta);
+  if (std::abs(dtheta) > params.heading_tolerance || std::abs(w0) > params.rest_speed)
+    append_turn(out, pos, theta, w0, dtheta, limits);
+  append_rest_to_rest(out, pos, to, limits);
+  return heading;
+}
+
+bool arc_toward(const Vec2& pos, double theta, const Vec2& target, double radius, ArcTurn& arc) {
+  if (!(radius > 0.0)) return false;
+  constexpr double two_pi = 2.0 * 3.14159265358979323846;
+  const Vec2 e = unit(theta), d = target - pos;
+  const int near_side = e.x() * d.y() - e.y() * d.x() >= 0.0 ? 1 : -1;
+  for (const int side : {near_side, -near_side}) {
+    const Vec2 c = pos + Vec2(-e.y(), e.x()) * (side * radius);  // the turning circle's centre
+    const Vec2 g = target - c;
+    const double dist = g.norm();
+    if (!(dist > radius * (1.0 + 1e-9))) continue;  // target on or inside this circle: the other side
+    // About c the robot is at angle a0; its heading points at target from angle a1, where the
+    // tangent from target touches the circle on the side it drives.
+    const double a0 = heading_of(pos - c);
+    const double a1 = heading_of(g) - side * std::acos(radius / dist);
+    double psi = std::fmod(side * (a1 - a0), two_pi);
+    if (psi < 0.0) psi += two_pi;
+    if (psi > two_pi - 1e-9) psi = 0.0;
+    const double a_end = a0 + side * psi;
+    arc.curvature = side / radius;
+    arc.length = psi * radius;
+    arc.end = c + Vec2(std::cos(a_end), std::sin(a_end)) * radius;
+    arc.heading = wrap_angle(theta + side * psi);
+    return true;
+  }
+  return false;
+}
+
+double append_remainder(Trajectory& out, Vec2 pos, double theta, const Knots& k, std::size_t from,
+                        const Limits& limits, const TrajectoryParams& prm) {
+  if (!prm.arc_turns) return append_holonomic(out, pos, theta, 0.0, k, from, limits, prm);
+  SpeedChain chain;
+  for (std::size_t i = from; i < k.size(); ++i) {
+    if ((k[i] - pos).norm() <= prm.min_segment_length) continue;
+    ArcTurn arc;
+    bool curved = false;
+    if (std::abs(wrap_angle(heading_of(k[i] - pos) - theta)) > prm.heading_tolerance &&
+        arc_toward(pos, theta, k[i], limits.min_radius, arc) && (k[i] - arc.end).norm() > prm.min_segment_length) {
+      chain.clear();
+      chain.add_arc(pos, theta, arc.curvature, arc.length);
+      chain.add_straight(arc.end, k[i]);
+      if ((curved = chain.plan(0.0, 0.0, limits))) {
+        chain.append_to(out, limits);
+        theta = heading_of(k[i] - arc.end);
+      }
+    }
+    if (!curved) theta = append_holonomic_leg(out, pos, theta, 0.0, k[i], limits, prm);
+    pos = k[i];
+  }
+  return theta;
+}
+
 }  // namespace detail
 
 double append_holonomic(Trajectory& out, Vec2 pos, double theta, double w0, const Knots& knots,
                         std::size_t from, const Limits& limits, const TrajectoryParams& params) {
   using namespace detail;
   for (std::size_t i = from; i < knots.size(); ++i) {
-    const Vec2 d = knots[i] - pos;
-    if (d.norm() <= params.min_segment_length) continue;
-    const double heading = heading_of(d);
-    const double dtheta = wrap_angle(heading - theta);
-    if (std::abs(dtheta) > params.heading_tolerance || std::abs(w0) > params.rest_speed) {
-      append_turn(out, pos, theta, w0, dtheta, limits);
-      w0 = 0.0;
-    }
-    theta = heading;
-    append_rest_to_rest(out, pos, knots[i], limits);
+    if ((knots[i] - pos).norm() <= params.min_segment_length) continue;
+    theta = append_holonomic_leg(out, pos, theta, w0, knots[i], limits, params);
+    w0 = 0.0;
     pos = knots[i];
   }
   if (std::abs(w0) > params.rest_speed) append_stop_turning(out, pos, theta, w0, limits);
@@ -198,7 +252,7 @@ bool plan_run_end(SpeedChain& chain, const Vec2& from, const Knots& k, std::size
 void append_run(Trajectory& out, const SpeedChain& chain, const Knots& k, const RunEnd& end, const Limits& limits,
                 const TrajectoryParams& prm) {
   chain.append_to(out, limits);
-  append_holonomic(out, k[end.end], end.heading, 0.0, k, end.end + 1, limits, prm);
+  append_remainder(out, k[end.end], end.heading, k, end.end + 1, limits, prm);
 }
 
 }  // namespace detail

@@ -34,6 +34,7 @@ struct TrajectoryParams {
   bool slow_curves{true};              ///< false: the paper's test, a curve must allow w <= w_max at full speed; true (default): drive tighter curves slower (check_curve) [-]
   bool curve_every_knot{false};        ///< true: after the first corner, a corner curve at every further knot where one fits (lambda search), so the run stops only at the goal or at a knot too sharp for any curve; false (default): the paper's, the holonomic remainder after K2 [-]
   bool skip_tight_knots{false};        ///< true: a switch whose first knot K1' is too sharp for any corner curve aims past it (K2', or further while the next is too sharp as well) rather than stopping there to turn in place, when that is feasible; false (default): the paper's, stop at K1' [-]
+  bool arc_turns{false};               ///< true: where the hybrid builders would turn in place once under way (no transition fits the switch, no corner the knot), an arc of the turning radius (Limits::min_radius) toward the next knot instead, entered slowed to w_max R; false (default): the paper's turn in place [-]
   double heading_tolerance{1e-3};      ///< headings closer than this match: no transition, no rotation [rad]
   double knot_tolerance{1e-6};         ///< K0 must lie this close to the start position [m]
   double min_segment_length{1e-6};     ///< knots closer than this to the previous one are skipped [m]
@@ -75,6 +76,10 @@ BuildStatus build_holonomic(const Path& path, const TrajectoryState& start, cons
 /// search on P->K1->K2), a straight to K2, the holonomic remainder: up to two curves. When no l
 /// fits a corner at K1: Cs and a straight to K1 ending at rest (stop_at_knot). When no l works at
 /// all: rotate_at_start (also when at rest: turning in place only if no transition is feasible).
+/// With arc_turns no turn in place once under way: where no transition fits, slowed along the
+/// heading to w_max R, an arc of radius R = min_radius until the heading points at K1, then as
+/// a matched start (ok, or stop_at_knot); the remainder's turns at knots are such arcs as well,
+/// each from rest at its knot (see detail::append_remainder).
 /// A negative start speed is first braked to rest. One-segment paths: no corner, the straight
 /// (or the transition and a straight) ends at rest at K1.
 BuildStatus build_hybrid(const Path& path, const TrajectoryState& start, const Limits& limits,

@@ -45,6 +45,30 @@ void append_stop_turning(Trajectory& out, const Vec2& pos, double theta, double 
 /// Straight from rest to rest, from -> to (distinct points).
 void append_rest_to_rest(Trajectory& out, const Vec2& from, const Vec2& to, const Limits& limits);
 
+/// Turn in place from theta (turn rate w0) to face `to`, then straight from rest to rest at `to`
+/// (one leg of append_holonomic); returns the heading.
+double append_holonomic_leg(Trajectory& out, const Vec2& pos, double theta, double w0, const Vec2& to,
+                            const Limits& limits, const TrajectoryParams& params);
+
+/// A forward arc of radius R from (pos, theta) to where the heading points at a target.
+struct ArcTurn {
+  double curvature{0.0};  ///< signed, > 0 turning left [1/m]
+  double length{0.0};     ///< [m]
+  Vec2 end{0.0, 0.0};     ///< where it ends
+  double heading{0.0};    ///< heading there [rad]
+};
+/// The arc turning toward `target` (the side it lies on), or the other way round when `target`
+/// lies within R of that side's centre; false only for a target at pos (where the two turning
+/// circles touch) or radius <= 0.
+bool arc_toward(const Vec2& pos, double theta, const Vec2& target, double radius, ArcTurn& arc);
+
+/// The hybrid builders' remainder from rest at pos, heading theta, through k[from..]: the
+/// holonomic remainder (append_holonomic), or with prm.arc_turns an arc of limits.min_radius
+/// and a straight, from rest to rest, to each knot (a turn in place only where no arc ends
+/// short of it). Returns the final heading.
+double append_remainder(Trajectory& out, Vec2 pos, double theta, const Knots& k, std::size_t from,
+                        const Limits& limits, const TrajectoryParams& prm);
+
 /// Where a non-holonomic run ends at rest: at knot `end`, with this heading [rad].
 struct RunEnd {
   std::size_t end{0};

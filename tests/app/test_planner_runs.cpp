@@ -53,9 +53,23 @@ TEST_CASE("hybrid reaches the goal of the paper's scenarios without collision an
     CHECK(row["outcome"] == "goal");
     CHECK(row["collisions"] == 0);
     CHECK(row["time_to_goal"].get<double>() > 14.5);  // at least the straight drive: 4.75 m at 0.33 m/s
-    // no turning in place on the way, beyond the start and at most one stop
-    CHECK(row["rotations_in_place"].get<int>() <= 3);
+    // no turning in place on the way, beyond the start
+    CHECK(row["rotations_in_place"].get<int>() <= 1);
+    CHECK(row["rotations_after_start"] == 0);
     CHECK(row["max_speed"].get<double>() <= 0.33 + 1e-3);
+  }
+}
+
+TEST_CASE("tuned hybrid curves where it used to stop and turn: no rotation in place after the start",
+          "[planner][e2e]") {
+  // Seeds 1-40 of paper-three-dynamic: before arc_turns, seeds 11 (three times), 38 and 40 turned
+  // in place on the way (a switch no transition fits, a knot no corner fits).
+  TempDir d;
+  const auto rows = batch(d, "scenarios/paper-three-dynamic.yaml --seeds 1-40 --modes hybrid --set planner.profile=tuned", 40);
+  for (const auto& row : rows) {
+    INFO("seed " << row["seed"] << ": " << row["outcome"]);
+    CHECK(row["outcome"] == "goal");
+    CHECK(row["rotations_after_start"] == 0);
   }
 }
 

@@ -75,7 +75,8 @@ inline std::string check_trajectory(const Trajectory& tr, const Limits& lim, con
       if (std::abs(st.a) > lim.a * (1 + 1e-9)) err << " |a| " << st.a << " at " << t << ";";
       if (s.type == SegmentType::rotate && std::abs(st.alpha) > lim.alpha * (1 + 1e-9))
         err << " |alpha| " << st.alpha << " at " << t << ";";
-      if (s.type == SegmentType::bezier && st.v > 1e-9 && std::abs(st.w) * lim.min_radius > st.v * (1 + 1e-9))
+      if ((s.type == SegmentType::bezier || s.type == SegmentType::arc) && st.v > 1e-9 &&
+          std::abs(st.w) * lim.min_radius > st.v * (1 + 1e-9))
         err << " radius " << st.v / std::abs(st.w) << " below min at " << t << ";";
       if (s.type == SegmentType::rotate && std::abs(st.v) > 0.0) err << " moving while rotating;";
       // (The end of the trajectory, at rest at the goal, may be the end of a curve.)

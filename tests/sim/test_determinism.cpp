@@ -44,7 +44,7 @@ TEST_CASE("golden trace hash of the paper scenario with the RAMP-H planner", "[d
 
 TEST_CASE("golden trace hash of the tuned profile", "[determinism]") {
   const auto r = run_scenario(load("paper-three-dynamic.yaml", {"planner.profile=tuned"}));
-  CHECK(r.summary.trace_hash == "0ab965f6860f598f");
+  CHECK(r.summary.trace_hash == "bbc1edf330381d72");
   const auto h = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=holonomic", "planner.profile=tuned"}));
   CHECK(h.summary.trace_hash == "49147a91f3a012d1");
 }
