@@ -197,10 +197,18 @@ class RampPlanner::Impl {
     return true;
   }
 
-  /// A standing robot that cannot leave along its heading: turn in place to K1, then hybrid.
-  void convert_rotate_first(Member& m, const TrajectoryState& s) {
+  /// A standing robot that cannot leave along its heading: an arc of the turning radius onto K1
+  /// at once, no transition first (arc), or a turn in place to K1 (not arc); then hybrid.
+  void convert_turn_first(Member& m, const TrajectoryState& s, bool arc) {
     m.knots.front() = s.position();
-    m.switchable = rotate_then_hybrid(Path{m.knots}, s, m.trajectory);
+    if (arc) {
+      TrajectoryParams arc_first = params.trajectory;
+      arc_first.transition_length_steps = 0;
+      const BuildStatus st = build_hybrid(Path{m.knots}, s, robot.limits, arc_first, m.trajectory);
+      m.switchable = st == BuildStatus::ok || st == BuildStatus::stop_at_knot;
+    } else {
+      m.switchable = rotate_then_hybrid(Path{m.knots}, s, m.trajectory);
+    }
     m.t_switch = s.t;
   }
 
@@ -434,21 +442,25 @@ class RampPlanner::Impl {
     }
   }
 
-  /// While paused: every path from where the robot stands (turning in place first if that is
-  /// the only way out).
+  /// While paused (and at the start): every path from where the robot stands; where that is
+  /// predicted to collide, turning first: with arc_turns, once under way, on an arc at once, and
+  /// in place only if that collides as well.
   void replan_from_standing(double t) {
     const TrajectoryState s = to_trajectory_state(odom);
     for (Member& m : pop) {
       convert_from_state(m, s);
       evaluate(m, t);
-      if (m.eval.feasible || !hybrid() || std::abs(odom.v) > 1e-3) continue;
-      Member alt;
-      alt.id = m.id;
-      alt.knots = m.knots;
-      convert_rotate_first(alt, s);
-      if (!alt.switchable) continue;
-      evaluate(alt, t);
-      if (rank_less(alt.eval, m.eval)) m = std::move(alt);
+      if (!hybrid() || std::abs(odom.v) > 1e-3) continue;
+      for (const bool arc : {true, false}) {
+        if (m.eval.feasible || (arc && !(params.trajectory.arc_turns && has_exec))) continue;
+        Member alt;
+        alt.id = m.id;
+        alt.knots = m.knots;
+        convert_turn_first(alt, s, arc);
+        if (!alt.switchable) continue;
+        evaluate(alt, t);
+        if (rank_less(alt.eval, m.eval)) m = std::move(alt);
+      }
     }
   }
 
