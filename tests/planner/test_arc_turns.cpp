@@ -1,7 +1,7 @@
 // arc_turns: where the hybrid builders would turn in place once under way, an arc of the turning
 // radius toward the next knot. The arc's geometry (arc_toward), and random hybrid conversions
 // and transitions with it: the same continuity and limit checks as without, at rest at the goal,
-// and (nearly) no turn in place left.
+// and no turn in place left.
 
 #include <catch2/catch.hpp>
 
@@ -17,27 +17,7 @@ using namespace ramp::planner;
 
 namespace {
 
-TrajectoryState state(double t, const Vec2& p, double theta, double v) {
-  TrajectoryState s;
-  s.t = t;
-  s.x = p.x();
-  s.y = p.y();
-  s.theta = theta;
-  s.v = v;
-  return s;
-}
-
-/// Random path from `start`: 1..4 more knots in the paper's 3.5 m square, >= 0.33 m apart.
-Path random_path(Rng& rng, const Vec2& start) {
-  Path p;
-  p.knots.push_back(start);
-  const int n = 1 + static_cast<int>(rng.below(4));
-  while (static_cast<int>(p.knots.size()) <= n) {
-    const Vec2 k(rng.uniform(0.0, 3.5), rng.uniform(0.0, 3.5));
-    if ((k - p.knots.back()).norm() >= 0.33) p.knots.push_back(k);
-  }
-  return p;
-}
+using test::random_path;
 
 /// Turns in place by more than 1e-6 rad.
 int turns_in_place(const Trajectory& tr) {
@@ -101,10 +81,10 @@ TEST_CASE("arc_turns: random hybrid conversions and transitions keep their check
   int builds = 0, turning[2] = {0, 0}, arcs = 0, failures = 0;
   for (int i = 0; i < 3000 && failures < 10; ++i) {
     const Vec2 start(rng.uniform(0.0, 3.5), rng.uniform(0.0, 3.5));
-    const Path p = random_path(rng, start);
+    const Path p = random_path(rng, start, 4);
     const double theta = rng.uniform(-kPi, kPi);
     const double v = rng.below(3) == 0 ? 0.0 : rng.uniform(0.0, lim.v);
-    const TrajectoryState s0 = state(rng.uniform(0.0, 100.0), start, theta, v);
+    const TrajectoryState s0 = test::state(rng.uniform(0.0, 100.0), start.x(), start.y(), theta, v);
     // A conversion from s0, then (when it is under way) a switch from it onto another path.
     for (const bool arcs_on : {false, true}) {
       prm.arc_turns = arcs_on;
@@ -126,7 +106,7 @@ TEST_CASE("arc_turns: random hybrid conversions and transitions keep their check
       cur = tr;
       const double t_from = s0.t + 0.5, t_to = s0.t + 1.5;
       const Vec2 from = cur.state_at(t_to).position();
-      Path q = random_path(rng, from);
+      Path q = random_path(rng, from, 4);
       double t_switch = 0.0;
       const BuildStatus sw = build_transition(cur, t_from, t_to, 20, q, lim, prm, tr, t_switch);
       if (sw == BuildStatus::ok || sw == BuildStatus::stop_at_knot) {

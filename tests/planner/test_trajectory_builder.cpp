@@ -18,28 +18,8 @@ using namespace ramp::planner;
 
 namespace {
 
-TrajectoryState state(double t, double x, double y, double theta, double v = 0.0, double w = 0.0) {
-  TrajectoryState s;
-  s.t = t;
-  s.x = x;
-  s.y = y;
-  s.theta = theta;
-  s.v = v;
-  s.w = w;
-  return s;
-}
-
-/// Random path from `start` with 1..5 more knots in the paper's 3.5 m square, >= 0.33 m apart.
-Path random_path(Rng& rng, const Vec2& start) {
-  Path p;
-  p.knots.push_back(start);
-  const int n = 1 + static_cast<int>(rng.below(5));
-  while (static_cast<int>(p.knots.size()) <= n) {
-    const Vec2 k(rng.uniform(0.0, 3.5), rng.uniform(0.0, 3.5));
-    if ((k - p.knots.back()).norm() >= 0.33) p.knots.push_back(k);
-  }
-  return p;
-}
+using test::random_path;
+using test::state;
 
 std::string describe(const Path& p, const TrajectoryState& s) {
   std::ostringstream o;

@@ -1,5 +1,6 @@
 #pragma once
-// Property checks of a Trajectory for the tests: every problem found, as text (empty when none).
+// Property checks of a Trajectory for the tests: every problem found, as text (empty when none);
+// the builders' tests' start states and random paths.
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +8,33 @@
 #include <sstream>
 #include <string>
 
-#include "planner/trajectory.hpp"
+#include "planner/rng.hpp"
+#include "planner/trajectory_builder.hpp"
 
 namespace ramp::planner::test {
+
+inline TrajectoryState state(double t, double x, double y, double theta, double v = 0.0, double w = 0.0) {
+  TrajectoryState s;
+  s.t = t;
+  s.x = x;
+  s.y = y;
+  s.theta = theta;
+  s.v = v;
+  s.w = w;
+  return s;
+}
+
+/// Random path from `start` with 1..max_more more knots in the paper's 3.5 m square, >= 0.33 m apart.
+inline Path random_path(Rng& rng, const Vec2& start, int max_more = 5) {
+  Path p;
+  p.knots.push_back(start);
+  const int n = 1 + static_cast<int>(rng.below(static_cast<std::uint32_t>(max_more)));
+  while (static_cast<int>(p.knots.size()) <= n) {
+    const Vec2 k(rng.uniform(0.0, 3.5), rng.uniform(0.0, 3.5));
+    if ((k - p.knots.back()).norm() >= 0.33) p.knots.push_back(k);
+  }
+  return p;
+}
 
 struct CheckOptions {
   double heading_jump{1e-9};   ///< allowed heading jump at joints outside the non-holonomic portion [rad]
