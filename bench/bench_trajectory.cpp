@@ -2,6 +2,7 @@
 //   BM_MotionProfile1D            one time-optimal 1-DOF profile (target: mean <= 100 ns)
 //   BM_HybridConvert              5-knot path -> hybrid trajectory with samples, heading matched (target <= 10 us)
 //   BM_HybridConvertAnyHeading    the same from random headings (transition search and fallbacks)
+//   BM_HybridConvertAnyHeadingArcs  the same with arc_turns (profile tuned): arcs, not turns in place
 //   BM_BuildTransition            switch search of Sec. III-B, m = 5, with samples
 // Each reports the mean per call and, as the counter worst_ns, the slowest single input in CPU
 // time (each input timed alone, best of 3 runs of a batch, so the machine's noise is not counted).
@@ -104,10 +105,11 @@ void BM_MotionProfile1D(benchmark::State& state) {
   });
 }
 
-void convert_bench(benchmark::State& state, bool matched) {
+void convert_bench(benchmark::State& state, bool matched, bool arc_turns = false) {
   const std::vector<ConvertCase> cases = convert_cases(matched);
   const Limits lim;
-  const TrajectoryParams prm;
+  TrajectoryParams prm;
+  prm.arc_turns = arc_turns;
   Trajectory out;
   std::size_t i = 0;
   for (auto _ : state) {
@@ -124,6 +126,7 @@ void convert_bench(benchmark::State& state, bool matched) {
 
 void BM_HybridConvert(benchmark::State& state) { convert_bench(state, true); }
 void BM_HybridConvertAnyHeading(benchmark::State& state) { convert_bench(state, false); }
+void BM_HybridConvertAnyHeadingArcs(benchmark::State& state) { convert_bench(state, false, true); }
 
 struct SwitchCase {
   Trajectory current;
@@ -181,4 +184,5 @@ void BM_BuildTransition(benchmark::State& state) {
 BENCHMARK(BM_MotionProfile1D);
 BENCHMARK(BM_HybridConvert);
 BENCHMARK(BM_HybridConvertAnyHeading);
+BENCHMARK(BM_HybridConvertAnyHeadingArcs);
 BENCHMARK(BM_BuildTransition);
