@@ -5,7 +5,8 @@
 namespace ramp::planner {
 
 Prediction::Prediction(const BodyState& s, const PredictionParams& p)
-    : t0_(s.t), x0_(s.pose.x), y0_(s.pose.y), th0_(s.pose.theta), v_(s.v), w_(s.w), horizon_(p.horizon) {
+    : t0_(s.t), x0_(s.pose.x), y0_(s.pose.y), th0_(s.pose.theta), v_(s.v), w_(s.w), horizon_(p.horizon),
+      turn_time_(p.turn_time > 0.0 ? p.turn_time : 0.0) {
   if (std::abs(s.v) < p.v_eps) motion_ = Motion::standing;
   else if (std::abs(s.w) < p.w_eps) motion_ = Motion::translation;
   else motion_ = Motion::rotation;
@@ -18,8 +19,11 @@ Vec2 Prediction::centre_at(double t) const {
     case Motion::translation: return {x0_ + v_ * dt * std::cos(th0_), y0_ + v_ * dt * std::sin(th0_)};
     case Motion::rotation: {
       const double r = v_ / w_;
-      const double th = th0_ + w_ * dt;
-      return {x0_ + r * (std::sin(th) - std::sin(th0_)), y0_ - r * (std::cos(th) - std::cos(th0_))};
+      const double arc = turn_time_ > 0.0 && dt > turn_time_ ? turn_time_ : dt;  // time on the arc
+      const double th = th0_ + w_ * arc;
+      const double straight = dt - arc;  // then along the heading th
+      return {x0_ + r * (std::sin(th) - std::sin(th0_)) + v_ * straight * std::cos(th),
+              y0_ - r * (std::cos(th) - std::cos(th0_)) + v_ * straight * std::sin(th)};
     }
   }
   return {x0_, y0_};
@@ -28,7 +32,9 @@ Vec2 Prediction::centre_at(double t) const {
 Pose Prediction::at(double t) const {
   const double dt = t > t0_ ? t - t0_ : 0.0;
   const Vec2 c = centre_at(t);
-  return {c.x(), c.y(), motion_ == Motion::translation ? th0_ : wrap_angle(th0_ + w_ * dt)};
+  if (motion_ == Motion::translation) return {c.x(), c.y(), th0_};
+  const double arc = turn_time_ > 0.0 && dt > turn_time_ ? turn_time_ : dt;
+  return {c.x(), c.y(), wrap_angle(th0_ + w_ * arc)};
 }
 
 std::vector<Vec2> predicted_centres(const Prediction& p, double t, double horizon, double step) {

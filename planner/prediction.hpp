@@ -4,6 +4,8 @@
 //   translation     |v| >= v_eps, |w| <  w_eps   straight line along the heading
 //   global rotation |v| >= v_eps, |w| >= w_eps   arc of radius v / w
 //   standing        |v| <  v_eps                 the position stays (self-rotation keeps it)
+// With turn_time > 0 a global rotation becomes a translation along the heading it has reached
+// turn_time after the sensing.
 
 #include <cmath>
 #include <vector>
@@ -16,6 +18,10 @@ struct PredictionParams {
   double v_eps{0.01};   ///< below this speed an obstacle is predicted to stand [m/s]
   double w_eps{0.1};    ///< below this turn rate a moving obstacle is predicted to go straight [rad/s]
   double horizon{5.0};  ///< predictions are trusted this far past the sensing time [s]
+  /// A global rotation is predicted on its arc for this long past the sensing time, then straight
+  /// along the heading reached (a turn rate sensed now says more of the next second than of the
+  /// next five); 0: on the arc over the whole horizon, as the paper [s].
+  double turn_time{0.0};
 };
 
 class Prediction {
@@ -40,6 +46,7 @@ class Prediction {
  private:
   Motion motion_{Motion::standing};
   double t0_{0.0}, x0_{0.0}, y0_{0.0}, th0_{0.0}, v_{0.0}, w_{0.0}, horizon_{0.0};
+  double turn_time_{0.0};  ///< > 0: the arc ends this long after t0_ [s]
 };
 
 /// Predicted centres from t to t + horizon every `step` [s], for drawing.

@@ -59,3 +59,37 @@ TEST_CASE("before the sensing time the sensed pose is returned", "[prediction]")
   CHECK(q.x == 1.0);
   CHECK(q.y == 2.0);
 }
+
+TEST_CASE("turn_time: on the arc for turn_time, then straight along the heading reached", "[prediction]") {
+  // v = 0.3, w = 0.6 (radius 0.5, centre (1, 2.5)); a quarter turn takes pi / 1.2 s, after
+  // which the obstacle heads +y from (1.5, 2.5).
+  const double quarter = kPi / 1.2;
+  PredictionParams prm;
+  prm.turn_time = quarter;
+  const Prediction p(sensed(1, 2, 0, 0.3, 0.6), prm);
+  const Prediction arc(sensed(1, 2, 0, 0.3, 0.6), PredictionParams{});
+  CHECK(p.motion() == Prediction::Motion::rotation);
+  // Up to turn_time, the arc itself.
+  for (const double dt : {0.0, 0.3, 1.0, quarter}) {
+    const Pose a = p.at(2.0 + dt), b = arc.at(2.0 + dt);
+    CHECK(a.x == Approx(b.x).margin(1e-12));
+    CHECK(a.y == Approx(b.y).margin(1e-12));
+    CHECK(a.theta == Approx(b.theta).margin(1e-12));
+  }
+  // Then 2 s straight up at 0.3 m/s: 0.6 m, the heading kept.
+  const Pose q = p.at(2.0 + quarter + 2.0);
+  CHECK(q.x == Approx(1.5));
+  CHECK(q.y == Approx(3.1));
+  CHECK(q.theta == Approx(kPi / 2));
+  const Vec2 c = p.centre_at(2.0 + quarter + 2.0);
+  CHECK(c.x() == q.x);
+  CHECK(c.y() == q.y);
+  // The predicted centre never moves faster than speed() (the broad phase's bound).
+  for (double t = 2.0; t < 7.0; t += 0.05)
+    CHECK((p.centre_at(t + 0.05) - p.centre_at(t)).norm() <= p.speed() * 0.05 + 1e-12);
+  // A translation or a standing obstacle is not changed by it.
+  const Prediction straight(sensed(1, 2, kPi / 2, 0.3, 0.05), prm);
+  CHECK(straight.at(4.0).y == Approx(2.6));
+  const Prediction standing(sensed(1, 2, 0, 0.0, 0.7), prm);
+  CHECK(standing.at(5.0).x == 1.0);
+}
