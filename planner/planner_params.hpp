@@ -198,7 +198,7 @@ void for_each_param(P& p, F&& f) {
     p.trajectory.curve_every_knot);
   f(ParamInfo{"skip_tight_knots", "", "hybrid switches: aim past a first knot too sharp for any curve instead of stopping there", 0, 1},
     p.trajectory.skip_tight_knots);
-  f(ParamInfo{"arc_turns", "", "hybrid: curve on an arc of the turning radius where the paper turns in place (no transition or corner fits)", 0, 1},
+  f(ParamInfo{"arc_turns", "", "hybrid: curve on an arc of the turning radius where the paper turns in place (no transition or corner fits); paused, wait replan_after for an arc out before turning in place", 0, 1},
     p.trajectory.arc_turns);
   f(ParamInfo{"heading_tolerance", "rad", "headings closer than this need no transition", 0, pi},
     p.trajectory.heading_tolerance);

@@ -119,6 +119,13 @@ class RampPlanner::Impl {
   /// Heading of the robot where member m's path starts [rad].
   double start_heading() const { return paused || !has_exec ? odom.pose.theta : exec.state_at(window_to).theta; }
 
+  /// May a hybrid robot standing at time t leave by a turn in place? At the start, yes; with
+  /// arc_turns, once under way, not while it has been paused for less than replan_after (a robot
+  /// that waits a moment finds an arc out clear; one stopped indefinitely turns round).
+  bool may_turn_in_place(double t) const {
+    return !(params.trajectory.arc_turns && has_exec && paused && t - t_pause < params.imminent.replan_after);
+  }
+
   /// Build m's trajectory from a state of the robot (start, or standing after a pause).
   void convert_from_state(Member& m, const TrajectoryState& s) {
     m.knots.front() = s.position();
@@ -127,7 +134,8 @@ class RampPlanner::Impl {
                                     : build_holonomic(path, s, robot.limits, params.trajectory, m.trajectory);
     // Once under way, a hybrid robot takes its first knot in a curve (unless knot_stops).
     const bool stops = st == BuildStatus::stop_at_knot && hybrid() && has_exec && !params.control.knot_stops;
-    m.switchable = st != BuildStatus::no_switch && st != BuildStatus::invalid_input && !stops;
+    const bool turns = st == BuildStatus::rotate_at_start && hybrid() && !may_turn_in_place(s.t);
+    m.switchable = st != BuildStatus::no_switch && st != BuildStatus::invalid_input && !stops && !turns;
     m.t_switch = s.t;
   }
 
@@ -443,16 +451,19 @@ class RampPlanner::Impl {
   }
 
   /// While paused (and at the start): every path from where the robot stands; where that is
-  /// predicted to collide, turning first: with arc_turns, once under way, on an arc at once, and
-  /// in place only if that collides as well.
+  /// predicted to collide (or would turn in place where may_turn_in_place says no), turning
+  /// first: with arc_turns, once under way, on an arc at once, and in place only if that
+  /// collides as well and may_turn_in_place says yes.
   void replan_from_standing(double t) {
     const TrajectoryState s = to_trajectory_state(odom);
+    const bool arcs = params.trajectory.arc_turns && has_exec;
+    const bool in_place = may_turn_in_place(t);
     for (Member& m : pop) {
       convert_from_state(m, s);
       evaluate(m, t);
       if (!hybrid() || std::abs(odom.v) > 1e-3) continue;
       for (const bool arc : {true, false}) {
-        if (m.eval.feasible || (arc && !(params.trajectory.arc_turns && has_exec))) continue;
+        if (m.eval.feasible || (arc ? !arcs : !in_place)) continue;
         Member alt;
         alt.id = m.id;
         alt.knots = m.knots;

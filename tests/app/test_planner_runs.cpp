@@ -73,6 +73,21 @@ TEST_CASE("tuned hybrid curves where it used to stop and turn: no rotation in pl
   }
 }
 
+TEST_CASE("tuned hybrid leaves a pause on a curve: no rotation in place after the start", "[planner][e2e]") {
+  // Seeds of paper-three-dynamic on which tuned hybrid, resuming after a pause, used to turn in
+  // place onto its way out (before a paused robot waited replan_after for an arc out instead).
+  for (const int seed : {143, 188, 354, 498}) {
+    TempDir d;
+    const std::string s = std::to_string(seed);
+    const auto rows = batch(d, "scenarios/paper-three-dynamic.yaml --seeds " + s + "-" + s +
+                                   " --modes hybrid --set planner.profile=tuned", 1);
+    INFO("seed " << seed << ": " << rows[0]["outcome"]);
+    CHECK(rows[0]["outcome"] == "goal");
+    CHECK(rows[0]["time_split"]["paused"].get<double>() > 0.0);
+    CHECK(rows[0]["rotations_after_start"] == 0);
+  }
+}
+
 TEST_CASE("holonomic takes longer on average, turns in place more and drives less smoothly", "[planner][e2e]") {
   // Over seeds 1-20 of each paper scenario, runs that reached the goal. The gap in time is
   // small in paper-three-dynamic (0.8 s at the time of writing, within the spread of the runs;
