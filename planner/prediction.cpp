@@ -4,6 +4,11 @@
 
 namespace ramp::planner {
 
+namespace {
+/// Of dt seconds past the sensing, how many a global rotation spends on its arc [s].
+double on_arc(double dt, double turn_time) { return turn_time > 0.0 && dt > turn_time ? turn_time : dt; }
+}  // namespace
+
 Prediction::Prediction(const BodyState& s, const PredictionParams& p)
     : t0_(s.t), x0_(s.pose.x), y0_(s.pose.y), th0_(s.pose.theta), v_(s.v), w_(s.w), horizon_(p.horizon),
       turn_time_(p.turn_time > 0.0 ? p.turn_time : 0.0) {
@@ -19,7 +24,7 @@ Vec2 Prediction::centre_at(double t) const {
     case Motion::translation: return {x0_ + v_ * dt * std::cos(th0_), y0_ + v_ * dt * std::sin(th0_)};
     case Motion::rotation: {
       const double r = v_ / w_;
-      const double arc = turn_time_ > 0.0 && dt > turn_time_ ? turn_time_ : dt;  // time on the arc
+      const double arc = on_arc(dt, turn_time_);
       const double th = th0_ + w_ * arc;
       const double straight = dt - arc;  // then along the heading th
       return {x0_ + r * (std::sin(th) - std::sin(th0_)) + v_ * straight * std::cos(th),
@@ -33,8 +38,7 @@ Pose Prediction::at(double t) const {
   const double dt = t > t0_ ? t - t0_ : 0.0;
   const Vec2 c = centre_at(t);
   if (motion_ == Motion::translation) return {c.x(), c.y(), th0_};
-  const double arc = turn_time_ > 0.0 && dt > turn_time_ ? turn_time_ : dt;
-  return {c.x(), c.y(), wrap_angle(th0_ + w_ * arc)};
+  return {c.x(), c.y(), wrap_angle(th0_ + w_ * on_arc(dt, turn_time_))};
 }
 
 std::vector<Vec2> predicted_centres(const Prediction& p, double t, double horizon, double step) {
