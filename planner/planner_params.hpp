@@ -198,7 +198,7 @@ void for_each_param(P& p, F&& f) {
     p.trajectory.curve_every_knot);
   f(ParamInfo{"skip_tight_knots", "", "hybrid switches: aim past a first knot too sharp for any curve instead of stopping there", 0, 1},
     p.trajectory.skip_tight_knots);
-  f(ParamInfo{"arc_turns", "", "hybrid: curve on an arc of the turning radius where the paper turns in place (no transition or corner fits); paused, wait replan_after for an arc out before turning in place", 0, 1},
+  f(ParamInfo{"arc_turns", "", "hybrid: curve on an arc of the turning radius where the paper turns in place (no transition or corner fits); once under way never turn in place: paused, wait replan_after for an arc out, then back along an arc onto the way", 0, 1},
     p.trajectory.arc_turns);
   f(ParamInfo{"heading_tolerance", "rad", "headings closer than this need no transition", 0, pi},
     p.trajectory.heading_tolerance);
@@ -206,6 +206,10 @@ void for_each_param(P& p, F&& f) {
   f(ParamInfo{"track_kx", "1/s", "tracking: along-track gain", 0, inf}, p.tracking.kx);
   f(ParamInfo{"track_ky", "rad/m^2", "tracking: cross-track gain", 0, inf}, p.tracking.ky);
   f(ParamInfo{"track_kth", "1/m", "tracking: heading gain", 0, inf}, p.tracking.kth);
+  f(ParamInfo{"track_keep_radius", "",
+              "hybrid: off a standing reference never turn tighter than the turning radius (speed held while the turn rate winds down)",
+              0, 1},
+    p.tracking.keep_radius);
   // direct mode
   f(ParamInfo{"direct_heading_gain", "1/s", "direct mode: turn rate per radian of heading error", 1e-6, inf},
     p.direct.heading_gain);

@@ -36,7 +36,8 @@ inline const std::vector<Profile>& profiles() {
         {"curve_every_knot", 1},
         {"escape_arcs", 1},
         {"skip_tight_knots", 1},
-        {"arc_turns", 1}}},
+        {"arc_turns", 1},
+        {"track_keep_radius", 1}}},
   };
   return p;
 }

@@ -18,4 +18,17 @@ Twist track(const TrackingReference& ref, const Pose& odom, const Limits& limits
   return saturate_twist(cmd, limits);
 }
 
+Twist keep_turning_radius(const Twist& cmd, const Twist& now, const Limits& limits) {
+  const double r = limits.min_radius;
+  const double v_floor = std::abs(now.w) * r;  // the speed at which the turn rate is on the radius
+  Twist out = cmd;
+  if (std::abs(now.v) > 1e-9 && std::abs(now.v) < v_floor) {
+    const double dir = now.v > 0.0 ? 1.0 : -1.0;
+    out.v = dir * std::max(dir * cmd.v, v_floor);
+  }
+  const double w_max = std::abs(now.v) / r;
+  out.w = std::clamp(out.w, -w_max, w_max);
+  return out;
+}
+
 }  // namespace ramp::planner

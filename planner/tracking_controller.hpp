@@ -14,6 +14,9 @@ struct TrackingParams {
   double ky{8.0};    ///< cross-track gain [rad/m^2]
   double kth{3.0};   ///< heading gain [1/m]
   double kw_rest{2.0};  ///< heading gain when the reference stands (rotation in place) [1/s]
+  /// Hybrid: off a standing reference, never turn tighter than the turning radius
+  /// (keep_turning_radius below); false: the command as tracking gives it [-]
+  bool keep_radius{false};
 };
 
 struct TrackingReference {
@@ -24,5 +27,12 @@ struct TrackingReference {
 
 /// Command for a base at `odom` to follow `ref`, within `limits` (curvature kept).
 Twist track(const TrackingReference& ref, const Pose& odom, const Limits& limits, const TrackingParams& params);
+
+/// No turn in place while a base follows a moving reference: the turn rate commanded within
+/// |now.v| / R (R = limits.min_radius), and a base still turning tighter than that
+/// (|now.w| R > |now.v|, its turn rate winding down at alpha) held at the speed |now.w| R along
+/// the way it moves. Without it a base that slows to rest, or reverses, with some turn rate left
+/// (w changes at alpha, v at a) turns briefly in place.
+Twist keep_turning_radius(const Twist& cmd, const Twist& now, const Limits& limits);
 
 }  // namespace ramp::planner

@@ -87,6 +87,7 @@ class RampPlanner::Impl {
   bool started{false};
   bool at_goal{false};
   bool paused{false};
+  bool under_way{false};                ///< the robot has driven at w_max min_radius (command)
   double t_pause{0.0};                  ///< when the current pause began [s]
   BodyState odom;                       ///< latest odometry
   std::vector<PredictedObstacle> obstacles;
@@ -119,9 +120,14 @@ class RampPlanner::Impl {
   /// Heading of the robot where member m's path starts [rad].
   double start_heading() const { return paused || !has_exec ? odom.pose.theta : exec.state_at(window_to).theta; }
 
-  /// May a hybrid robot standing at time t leave by a turn in place? At the start, yes; with
-  /// arc_turns, once under way, not while it has been paused for less than replan_after (a robot
-  /// that waits a moment finds an arc out clear; one stopped indefinitely turns round).
+  /// With arc_turns, once under way, a hybrid robot never turns in place: where it would, it
+  /// backs along an arc of the turning radius onto its way (reverse_then_hybrid), a car's turn.
+  bool no_turn_in_place() const { return hybrid() && params.trajectory.arc_turns && has_exec; }
+
+  /// May a hybrid robot standing at time t leave other than along its heading or on an arc
+  /// forward: by a turn in place, or (no_turn_in_place) backing along an arc? At the start, yes;
+  /// with arc_turns, once under way, not while it has been paused for less than replan_after (a
+  /// robot that waits a moment finds an arc out clear; one stopped indefinitely turns round).
   bool may_turn_in_place(double t) const {
     return !(params.trajectory.arc_turns && has_exec && paused && t - t_pause < params.imminent.replan_after);
   }
@@ -134,7 +140,7 @@ class RampPlanner::Impl {
                                     : build_holonomic(path, s, robot.limits, params.trajectory, m.trajectory);
     // Once under way, a hybrid robot takes its first knot in a curve (unless knot_stops).
     const bool stops = st == BuildStatus::stop_at_knot && hybrid() && has_exec && !params.control.knot_stops;
-    const bool turns = st == BuildStatus::rotate_at_start && hybrid() && !may_turn_in_place(s.t);
+    const bool turns = st == BuildStatus::rotate_at_start && hybrid() && no_turn_in_place();
     m.switchable = st != BuildStatus::no_switch && st != BuildStatus::invalid_input && !stops && !turns;
     m.t_switch = s.t;
   }
@@ -192,12 +198,24 @@ class RampPlanner::Impl {
     TrajectoryState aligned = s;
     aligned.t = s.t + q.duration();
     aligned.theta = wrap_angle(s.theta + turn);
+    return first_then_hybrid(path, path, s, aligned, turn, false, out,
+                             [&](Trajectory& t) { t.add_rotation(s.position(), s.theta, q); });
+  }
+
+  /// Into out: a robot at rest in state s first moves by what add_first appends to `aligned`
+  /// (where it stands at rest, heading at K1), then follows the hybrid trajectory of `from`
+  /// (`path` with its first knot where `aligned` stands). False if that cannot be built, or
+  /// (no_turn) would begin with a turn in place.
+  template <class AddFirst>
+  bool first_then_hybrid(const Path& path, const Path& from, const TrajectoryState& s, TrajectoryState aligned,
+                         double turn, bool no_turn, Trajectory& out, AddFirst&& add_first) {
     aligned.v = aligned.w = aligned.a = aligned.alpha = 0.0;
-    if (build_hybrid(path, aligned, robot.limits, params.trajectory, scratch) == BuildStatus::invalid_input) return false;
+    const BuildStatus st = build_hybrid(from, aligned, robot.limits, params.trajectory, scratch);
+    if (st == BuildStatus::invalid_input || (no_turn && st == BuildStatus::rotate_at_start)) return false;
     TrajectoryState start = s;
     start.v = start.w = start.a = start.alpha = 0.0;
     out.reset(start);
-    out.add_rotation(s.position(), s.theta, q);
+    add_first(out);
     out.append_portion(scratch, aligned.t, scratch.end_time());
     out.set_knots(path.knots);
     out.set_heading_change(std::abs(turn));
@@ -205,8 +223,63 @@ class RampPlanner::Impl {
     return true;
   }
 
+  /// A robot at rest in state s: back along an arc of the turning radius (the heading turning
+  /// toward K1, speed and turn rate within the limits) until the heading points at K1 from the
+  /// arc's end, then the hybrid trajectory of the path from there (into `out`). False if no arc
+  /// of at most half a turn gets there, or no trajectory could be built.
+  bool reverse_then_hybrid(const Path& path, const TrajectoryState& s, Trajectory& out) {
+    if (path.knots.size() < 2) return false;
+    const Vec2 p = s.position(), k1 = path.knots[1];
+    if ((k1 - p).norm() < 1e-9) return false;
+    const double turn = wrap_angle(std::atan2(k1.y() - p.y(), k1.x() - p.x()) - s.theta);
+    if (std::abs(turn) < 1e-6) return false;
+    const double r = robot.limits.min_radius, side = turn > 0.0 ? 1.0 : -1.0;
+    const double kappa = -side / r;  // backwards (distance < 0): the heading turns by side * psi
+    const Vec2 c = p + Vec2(-std::sin(s.theta), std::cos(s.theta)) / kappa;
+    // Heading error toward K1 after turning psi; it starts at `turn` and falls to 0 where the
+    // arc ends.
+    auto end_at = [&](double psi, Vec2& at) {
+      const double phi = s.theta + side * psi;
+      at = c + Vec2(std::sin(phi), -std::cos(phi)) / kappa;
+      return side * wrap_angle(std::atan2(k1.y() - at.y(), k1.x() - at.x()) - phi);
+    };
+    Vec2 at;
+    double lo = 0.0, hi = -1.0;
+    for (double psi = 0.02; psi <= kPi + 1e-9; psi += 0.02) {
+      if (end_at(psi, at) <= 0.0) {
+        hi = psi;
+        break;
+      }
+      lo = psi;
+    }
+    if (hi < 0.0) return false;
+    for (int i = 0; i < 30; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (end_at(mid, at) > 0.0 ? lo : hi) = mid;
+    }
+    const double psi = hi;
+    end_at(psi, at);
+    if ((k1 - at).norm() <= params.trajectory.min_segment_length) return false;
+    ProfileInput in;
+    in.pt = -psi * r;
+    in.vmax = std::min(robot.limits.v, robot.limits.w * r);
+    in.amax = std::min(robot.limits.a, robot.limits.alpha * r);
+    Profile1D prof;
+    if (compute_profile(in, prof) != ProfileStatus::ok) return false;
+    TrajectoryState aligned = s;
+    aligned.t = s.t + prof.duration();
+    aligned.x = at.x();
+    aligned.y = at.y();
+    aligned.theta = wrap_angle(s.theta + side * psi);
+    Knots from_there = path.knots;
+    from_there.front() = at;
+    return first_then_hybrid(path, Path{from_there}, s, aligned, turn, true, out,
+                             [&](Trajectory& t) { t.add_arc(p, s.theta, kappa, prof); });
+  }
+
   /// A standing robot that cannot leave along its heading: an arc of the turning radius onto K1
-  /// at once, no transition first (arc), or a turn in place to K1 (not arc); then hybrid.
+  /// at once, no transition first (arc), or else (not arc) a turn in place to K1, or with
+  /// no_turn_in_place an arc backwards onto it; then hybrid.
   void convert_turn_first(Member& m, const TrajectoryState& s, bool arc) {
     m.knots.front() = s.position();
     if (arc) {
@@ -214,6 +287,8 @@ class RampPlanner::Impl {
       arc_first.transition_length_steps = 0;
       const BuildStatus st = build_hybrid(Path{m.knots}, s, robot.limits, arc_first, m.trajectory);
       m.switchable = st == BuildStatus::ok || st == BuildStatus::stop_at_knot;
+    } else if (no_turn_in_place()) {
+      m.switchable = reverse_then_hybrid(Path{m.knots}, s, m.trajectory);
     } else {
       m.switchable = rotate_then_hybrid(Path{m.knots}, s, m.trajectory);
     }
@@ -451,9 +526,9 @@ class RampPlanner::Impl {
   }
 
   /// While paused (and at the start): every path from where the robot stands; where that is
-  /// predicted to collide (or would turn in place where may_turn_in_place says no), turning
-  /// first: with arc_turns, once under way, on an arc at once, and in place only if that
-  /// collides as well and may_turn_in_place says yes.
+  /// predicted to collide (or would turn in place where it may not), turning first: with
+  /// arc_turns, once under way, on an arc at once, and only if that collides as well and
+  /// may_turn_in_place says yes, backing along an arc (at the start: turning in place).
   void replan_from_standing(double t) {
     const TrajectoryState s = to_trajectory_state(odom);
     const bool arcs = params.trajectory.arc_turns && has_exec;
@@ -694,7 +769,14 @@ Twist RampPlanner::command(double t, const BodyState& odometry) {
   }
   if (!m.has_exec) return {};
   const TrajectoryState r = m.exec.state_at(t);
-  return track({{r.x, r.y, r.theta}, r.v, r.w}, odometry.pose, m.robot.limits, m.params.tracking);
+  const Twist cmd = track({{r.x, r.y, r.theta}, r.v, r.w}, odometry.pose, m.robot.limits, m.params.tracking);
+  // Once under way (driven at the turning radius's speed), a turn in place is the plan's (a
+  // standing reference) or none.
+  const Limits& lim = m.robot.limits;
+  if (std::abs(odometry.v) >= lim.w * lim.min_radius) m.under_way = true;
+  if (m.hybrid() && m.params.tracking.keep_radius && m.under_way && r.v != 0.0)
+    return keep_turning_radius(cmd, {odometry.v, odometry.w}, lim);
+  return cmd;
 }
 
 bool RampPlanner::paused() const { return impl_->paused; }

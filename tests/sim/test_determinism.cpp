@@ -57,6 +57,8 @@ TEST_CASE("a profile sets its keys unless a key is given later", "[determinism]"
   CHECK(tuned.planner.collision.margin_growth == 0.05);
   CHECK(tuned.planner.cost.heading_weight == 0.05);
   CHECK(tuned.planner.prediction.w_eps == 100.0);
+  CHECK(tuned.planner.tracking.keep_radius);
+  CHECK_FALSE(load("paper-three-dynamic.yaml").planner.tracking.keep_radius);
   CHECK(load("paper-three-dynamic.yaml").planner.prediction.w_eps == 0.1);
   CHECK(tuned.planner.cost.clearance_weight == 0.2);
   CHECK(tuned.planner.trajectory.curve_every_knot);
