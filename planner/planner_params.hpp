@@ -207,7 +207,7 @@ void for_each_param(P& p, F&& f) {
   f(ParamInfo{"track_ky", "rad/m^2", "tracking: cross-track gain", 0, inf}, p.tracking.ky);
   f(ParamInfo{"track_kth", "1/m", "tracking: heading gain", 0, inf}, p.tracking.kth);
   f(ParamInfo{"track_keep_radius", "",
-              "hybrid: off a standing reference never turn tighter than the turning radius (speed held while the turn rate winds down)",
+              "hybrid, once driven at w_max R: off a standing reference never turn tighter than the turning radius (speed held while the turn rate winds down)",
               0, 1},
     p.tracking.keep_radius);
   // direct mode

@@ -14,8 +14,9 @@ struct TrackingParams {
   double ky{8.0};    ///< cross-track gain [rad/m^2]
   double kth{3.0};   ///< heading gain [1/m]
   double kw_rest{2.0};  ///< heading gain when the reference stands (rotation in place) [1/s]
-  /// Hybrid: off a standing reference, never turn tighter than the turning radius
-  /// (keep_turning_radius below); false: the command as tracking gives it [-]
+  /// Hybrid: once the robot has driven at w_max R, off a standing reference never turn tighter
+  /// than the turning radius (keep_turning_radius below); false: the command as tracking gives
+  /// it [-]
   bool keep_radius{false};
 };
 
