@@ -116,28 +116,34 @@ double append_holonomic_leg(Trajectory& out, const Vec2& pos, double theta, doub
   return heading;
 }
 
-bool arc_toward(const Vec2& pos, double theta, const Vec2& target, double radius, ArcTurn& arc) {
+bool arc_toward(const Vec2& pos, double theta, const Vec2& target, double radius, ArcTurn& arc, bool backwards) {
   if (!(radius > 0.0)) return false;
   constexpr double two_pi = 2.0 * 3.14159265358979323846;
   const Vec2 e = unit(theta), d = target - pos;
   const int near_side = e.x() * d.y() - e.y() * d.x() >= 0.0 ? 1 : -1;
-  for (const int side : {near_side, -near_side}) {
+  // Forwards the centre is on the target's side first; backwards the heading turns toward the
+  // target with the centre on the other side, which the target always lies outside of.
+  const int sides[2] = {backwards ? -near_side : near_side, backwards ? 0 : -near_side};
+  for (const int side : sides) {
+    if (side == 0) break;
     const Vec2 c = pos + Vec2(-e.y(), e.x()) * (side * radius);  // the turning circle's centre
     const Vec2 g = target - c;
     const double dist = g.norm();
     if (!(dist > radius * (1.0 + 1e-9))) continue;  // target on or inside this circle: the other side
     // About c the robot is at angle a0; its heading points at target from angle a1, where the
-    // tangent from target touches the circle on the side it drives.
+    // tangent from target touches the circle on the side it drives (forwards or backwards alike:
+    // the heading at angle a is a + side pi/2 either way). It goes round by `way`.
     const double a0 = heading_of(pos - c);
     const double a1 = heading_of(g) - side * std::acos(radius / dist);
-    double psi = std::fmod(side * (a1 - a0), two_pi);
+    const int way = backwards ? -side : side;
+    double psi = std::fmod(way * (a1 - a0), two_pi);
     if (psi < 0.0) psi += two_pi;
     if (psi > two_pi - 1e-9) psi = 0.0;
-    const double a_end = a0 + side * psi;
+    const double a_end = a0 + way * psi;
     arc.curvature = side / radius;
     arc.length = psi * radius;
     arc.end = c + Vec2(std::cos(a_end), std::sin(a_end)) * radius;
-    arc.heading = wrap_angle(theta + side * psi);
+    arc.heading = wrap_angle(theta + way * psi);
     return true;
   }
   return false;

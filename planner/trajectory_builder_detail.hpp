@@ -50,17 +50,20 @@ void append_rest_to_rest(Trajectory& out, const Vec2& from, const Vec2& to, cons
 double append_holonomic_leg(Trajectory& out, const Vec2& pos, double theta, double w0, const Vec2& to,
                             const Limits& limits, const TrajectoryParams& params);
 
-/// A forward arc of radius R from (pos, theta) to where the heading points at a target.
+/// An arc of radius R from (pos, theta) to where the heading points at a target.
 struct ArcTurn {
-  double curvature{0.0};  ///< signed, > 0 turning left [1/m]
-  double length{0.0};     ///< [m]
+  double curvature{0.0};  ///< signed, > 0 the centre on the left [1/m]
+  double length{0.0};     ///< distance driven, >= 0 (backwards: in reverse) [m]
   Vec2 end{0.0, 0.0};     ///< where it ends
   double heading{0.0};    ///< heading there [rad]
 };
-/// The arc turning toward `target` (the side it lies on), or the other way round when `target`
-/// lies within R of that side's centre; false only for a target at pos (where the two turning
-/// circles touch) or radius <= 0.
-bool arc_toward(const Vec2& pos, double theta, const Vec2& target, double radius, ArcTurn& arc);
+/// Forwards: the arc turning toward `target` (the side it lies on), or the other way round when
+/// `target` lies within R of that side's centre; false only for a target at pos (where the two
+/// turning circles touch) or radius <= 0. Backwards: in reverse, the heading turning toward
+/// `target`, the centre on the side away from it (a signed distance of -length, so the heading
+/// turns by -length * curvature); false only for a target at pos or radius <= 0.
+bool arc_toward(const Vec2& pos, double theta, const Vec2& target, double radius, ArcTurn& arc,
+                bool backwards = false);
 
 /// The hybrid builders' remainder from rest at pos, heading theta, through k[from..]: the
 /// holonomic remainder (append_holonomic), or with prm.arc_turns an arc of limits.min_radius

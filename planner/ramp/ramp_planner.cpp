@@ -25,6 +25,7 @@
 #include "planner/population.hpp"
 #include "planner/ramp/escape.hpp"
 #include "planner/rng.hpp"
+#include "planner/trajectory_builder_detail.hpp"
 
 namespace ramp::planner {
 
@@ -233,35 +234,13 @@ class RampPlanner::Impl {
     if ((k1 - p).norm() < 1e-9) return false;
     const double turn = wrap_angle(std::atan2(k1.y() - p.y(), k1.x() - p.x()) - s.theta);
     if (std::abs(turn) < 1e-6) return false;
-    const double r = robot.limits.min_radius, side = turn > 0.0 ? 1.0 : -1.0;
-    const double kappa = -side / r;  // backwards (distance < 0): the heading turns by side * psi
-    const Vec2 c = p + Vec2(-std::sin(s.theta), std::cos(s.theta)) / kappa;
-    // Heading error toward K1 after turning psi; it starts at `turn` and falls to 0 where the
-    // arc ends.
-    auto end_at = [&](double psi, Vec2& at) {
-      const double phi = s.theta + side * psi;
-      at = c + Vec2(std::sin(phi), -std::cos(phi)) / kappa;
-      return side * wrap_angle(std::atan2(k1.y() - at.y(), k1.x() - at.x()) - phi);
-    };
-    Vec2 at;
-    double lo = 0.0, hi = -1.0;
-    for (double psi = 0.02; psi <= kPi + 1e-9; psi += 0.02) {
-      if (end_at(psi, at) <= 0.0) {
-        hi = psi;
-        break;
-      }
-      lo = psi;
-    }
-    if (hi < 0.0) return false;
-    for (int i = 0; i < 30; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      (end_at(mid, at) > 0.0 ? lo : hi) = mid;
-    }
-    const double psi = hi;
-    end_at(psi, at);
+    const double r = robot.limits.min_radius;
+    detail::ArcTurn arc;
+    if (!detail::arc_toward(p, s.theta, k1, r, arc, true) || arc.length > kPi * r * (1.0 + 1e-12)) return false;
+    const Vec2 at = arc.end;
     if ((k1 - at).norm() <= params.trajectory.min_segment_length) return false;
     ProfileInput in;
-    in.pt = -psi * r;
+    in.pt = -arc.length;
     in.vmax = std::min(robot.limits.v, robot.limits.w * r);
     in.amax = std::min(robot.limits.a, robot.limits.alpha * r);
     Profile1D prof;
@@ -270,11 +249,11 @@ class RampPlanner::Impl {
     aligned.t = s.t + prof.duration();
     aligned.x = at.x();
     aligned.y = at.y();
-    aligned.theta = wrap_angle(s.theta + side * psi);
+    aligned.theta = arc.heading;
     Knots from_there = path.knots;
     from_there.front() = at;
     return first_then_hybrid(path, Path{from_there}, s, aligned, turn, true, out,
-                             [&](Trajectory& t) { t.add_arc(p, s.theta, kappa, prof); });
+                             [&](Trajectory& t) { t.add_arc(p, s.theta, arc.curvature, prof); });
   }
 
   /// A standing robot that cannot leave along its heading: an arc of the turning radius onto K1

@@ -69,6 +69,48 @@ TEST_CASE("arc_turns: the arc ends heading at its target, on its turning circle"
   CHECK_FALSE(detail::arc_toward({0.0, 0.0}, 0.0, {1.0, 1.0}, 0.0, arc));  // no radius
 }
 
+TEST_CASE("arc_turns: backwards, the arc ends heading at its target, the heading turned toward it",
+          "[trajectory][random]") {
+  Rng rng(2027);
+  const double r = 0.21;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec2 pos(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+    const double theta = rng.uniform(-kPi, kPi);
+    const Vec2 target(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+    const Vec2 e(std::cos(theta), std::sin(theta)), d = target - pos;
+    const int side = e.x() * d.y() - e.y() * d.x() >= 0.0 ? 1 : -1;  // the target's side
+    const Vec2 left(-e.y(), e.x());
+    detail::ArcTurn arc;
+    INFO("case " << i);
+    REQUIRE(detail::arc_toward(pos, theta, target, r, arc, true));
+    // The centre away from the target; in reverse the heading turns toward it.
+    CHECK(arc.curvature == Approx(-side / r));
+    CHECK(arc.length >= 0.0);
+    CHECK(arc.length < 2.0 * kPi * r);
+    const Vec2 c = pos - left * (side * r);
+    CHECK((arc.end - c).norm() == Approx(r).epsilon(1e-9));
+    // Driven a distance of -length: the heading turns by -length * curvature, and the end is
+    // the circle's point reached going round the other way.
+    CHECK(std::abs(wrap_angle(arc.heading - (theta - arc.length * arc.curvature))) < 1e-9);
+    const double a_end = std::atan2(pos.y() - c.y(), pos.x() - c.x()) - arc.length * arc.curvature;
+    CHECK((arc.end - (c + Vec2(std::cos(a_end), std::sin(a_end)) * r)).norm() < 1e-9);
+    const Vec2 h(std::cos(arc.heading), std::sin(arc.heading)), g = target - arc.end;
+    CHECK(std::abs(h.x() * g.y() - h.y() * g.x()) < 1e-9);
+    CHECK(h.dot(g) > 0.0);
+    // The first such point: at no shorter arc does the heading point at the target.
+    for (int j = 1; j < 20; ++j) {
+      const double s = arc.length * j / 20.0;
+      const double a = std::atan2(pos.y() - c.y(), pos.x() - c.x()) - s * arc.curvature;
+      const Vec2 at = c + Vec2(std::cos(a), std::sin(a)) * r;
+      const double err = wrap_angle(std::atan2(target.y() - at.y(), target.x() - at.x()) - (theta - s * arc.curvature));
+      CHECK(side * err > -1e-9);
+    }
+  }
+  detail::ArcTurn arc;
+  CHECK_FALSE(detail::arc_toward({0.5, 0.5}, 1.0, {0.5, 0.5}, r, arc, true));
+  CHECK_FALSE(detail::arc_toward({0.0, 0.0}, 0.0, {1.0, 1.0}, 0.0, arc, true));
+}
+
 TEST_CASE("arc_turns: random hybrid conversions and transitions keep their checks and stop turning in place",
           "[trajectory][random]") {
   const Limits lim;
