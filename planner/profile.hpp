@@ -26,15 +26,13 @@ struct Profile {
 inline const std::vector<Profile>& profiles() {
   static const std::vector<Profile> p{
       {"paper", "the defaults: the paper's population of 3 and 3 children a planning cycle", {}},
-      {"tuned", "the search sized to the planning cycle's compute (p99 about 1 ms on 2 cores), obstacles predicted straight ahead, a pause 1.5 s before a predicted collision, arcs of the turning radius instead of turns in place",
+      {"tuned", "the search sized to the planning cycle's compute (p99 about 1 ms on 2 cores), obstacles predicted straight ahead, arcs of the turning radius instead of turns in place",
        {{"population", 32},
         {"children_per_cycle", 40},
         {"margin_growth", 0.05},
         {"heading_weight", 0.05},
         {"prediction_w_eps", 100},
         {"clearance_weight", 0.2},
-        {"t_thresh", 1.5},
-        {"resume_margin", 1.0},
         {"curve_every_knot", 1},
         {"escape_arcs", 1},
         {"skip_tight_knots", 1},

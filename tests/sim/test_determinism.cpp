@@ -46,7 +46,7 @@ TEST_CASE("golden trace hash of the tuned profile", "[determinism]") {
   const auto r = run_scenario(load("paper-three-dynamic.yaml", {"planner.profile=tuned"}));
   CHECK(r.summary.trace_hash == "bbc1edf330381d72");
   const auto h = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=holonomic", "planner.profile=tuned"}));
-  CHECK(h.summary.trace_hash == "b908755fd44fa248");  // t_thresh 1.5, resume_margin 1 (tuned)
+  CHECK(h.summary.trace_hash == "49147a91f3a012d1");
 }
 
 TEST_CASE("a profile sets its keys unless a key is given later", "[determinism]") {
@@ -61,9 +61,6 @@ TEST_CASE("a profile sets its keys unless a key is given later", "[determinism]"
   CHECK_FALSE(load("paper-three-dynamic.yaml").planner.tracking.keep_radius);
   CHECK(load("paper-three-dynamic.yaml").planner.prediction.w_eps == 0.1);
   CHECK(tuned.planner.cost.clearance_weight == 0.2);
-  CHECK(tuned.planner.imminent.t_thresh == 1.5);
-  CHECK(tuned.planner.imminent.resume_margin == 1.0);
-  CHECK(load("paper-three-dynamic.yaml").planner.imminent.t_thresh == 1.0);
   CHECK(tuned.planner.trajectory.curve_every_knot);
   CHECK_FALSE(load("paper-three-dynamic.yaml").planner.trajectory.curve_every_knot);
   // A profile is RAMP-H's: in another mode it sets nothing (dwa keeps its margin_growth 0.1).
