@@ -26,6 +26,24 @@ int turns_in_place(const Trajectory& tr) {
   return n;
 }
 
+/// A random pose in [-1, 1]^2 and a random target; the target's side of the heading (+1 left)
+/// and the unit normal to the left.
+struct ArcCase {
+  Vec2 pos, target, left;
+  double theta;
+  int side;
+};
+ArcCase draw_case(Rng& rng) {
+  ArcCase k;
+  k.pos = Vec2(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+  k.theta = rng.uniform(-kPi, kPi);
+  k.target = Vec2(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+  const Vec2 e(std::cos(k.theta), std::sin(k.theta)), d = k.target - k.pos;
+  k.side = e.x() * d.y() - e.y() * d.x() >= 0.0 ? 1 : -1;
+  k.left = Vec2(-e.y(), e.x());
+  return k;
+}
+
 }  // namespace
 
 TEST_CASE("arc_turns: the arc ends heading at its target, on its turning circle", "[trajectory][random]") {
@@ -33,12 +51,10 @@ TEST_CASE("arc_turns: the arc ends heading at its target, on its turning circle"
   const double r = 0.21;
   int near = 0, far = 0;
   for (int i = 0; i < 20000; ++i) {
-    const Vec2 pos(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
-    const double theta = rng.uniform(-kPi, kPi);
-    const Vec2 target(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
-    const Vec2 e(std::cos(theta), std::sin(theta)), d = target - pos;
-    const int side = e.x() * d.y() - e.y() * d.x() >= 0.0 ? 1 : -1;  // the target's side
-    const Vec2 left(-e.y(), e.x());
+    const ArcCase k = draw_case(rng);
+    const Vec2 pos = k.pos, target = k.target, left = k.left;
+    const double theta = k.theta;
+    const int side = k.side;
     const bool in_near = (target - (pos + left * (side * r))).norm() <= r;
     detail::ArcTurn arc;
     INFO("case " << i);
@@ -74,12 +90,10 @@ TEST_CASE("arc_turns: backwards, the arc ends heading at its target, the heading
   Rng rng(2027);
   const double r = 0.21;
   for (int i = 0; i < 20000; ++i) {
-    const Vec2 pos(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
-    const double theta = rng.uniform(-kPi, kPi);
-    const Vec2 target(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
-    const Vec2 e(std::cos(theta), std::sin(theta)), d = target - pos;
-    const int side = e.x() * d.y() - e.y() * d.x() >= 0.0 ? 1 : -1;  // the target's side
-    const Vec2 left(-e.y(), e.x());
+    const ArcCase k = draw_case(rng);
+    const Vec2 pos = k.pos, target = k.target, left = k.left;
+    const double theta = k.theta;
+    const int side = k.side;
     detail::ArcTurn arc;
     INFO("case " << i);
     REQUIRE(detail::arc_toward(pos, theta, target, r, arc, true));
