@@ -123,9 +123,9 @@ bool arc_toward(const Vec2& pos, double theta, const Vec2& target, double radius
   const int near_side = e.x() * d.y() - e.y() * d.x() >= 0.0 ? 1 : -1;
   // Forwards the centre is on the target's side first; backwards the heading turns toward the
   // target with the centre on the other side, which the target always lies outside of.
-  const int sides[2] = {backwards ? -near_side : near_side, backwards ? 0 : -near_side};
-  for (const int side : sides) {
-    if (side == 0) break;
+  const int first = backwards ? -near_side : near_side;
+  for (const int side : {first, -first}) {
+    if (backwards && side != first) break;
     const Vec2 c = pos + Vec2(-e.y(), e.x()) * (side * radius);  // the turning circle's centre
     const Vec2 g = target - c;
     const double dist = g.norm();
