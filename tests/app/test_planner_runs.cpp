@@ -38,11 +38,18 @@ std::vector<nlohmann::json> batch(const TempDir& d, const std::string& args, std
   return rows;
 }
 
-/// The row of tuned hybrid's run of paper-three-dynamic on `seed`, with `sets` added.
+/// The search `tuned` had (population 32, 40 children a cycle) when the seeds of the regression
+/// tests below were found: a larger search runs those seeds differently, so they pin it.
+const char* const kSearchOfTheSeeds = " --set planner.population=32 --set planner.children_per_cycle=40";
+
+/// The row of tuned hybrid's run of paper-three-dynamic on `seed`, at the search the seeds were
+/// found with, and with `sets` added.
 nlohmann::json tuned_three_dynamic(int seed, const std::string& sets = "") {
   TempDir d;
   const std::string s = std::to_string(seed);
-  return batch(d, "scenarios/paper-three-dynamic.yaml --seeds " + s + "-" + s + " --modes hybrid --set planner.profile=tuned" + sets,
+  return batch(d,
+               "scenarios/paper-three-dynamic.yaml --seeds " + s + "-" + s + " --modes hybrid --set planner.profile=tuned" +
+                   kSearchOfTheSeeds + sets,
                1)[0];
 }
 
@@ -72,8 +79,8 @@ TEST_CASE("tuned hybrid curves where it used to stop and turn: no rotation in pl
           "[planner][e2e]") {
   // Seeds 1-40 of paper-three-dynamic: before arc_turns, seeds 11 (three times), 38 and 40 turned
   // in place on the way (a switch no transition fits, a knot no corner fits).
-  // Seed 40 is one of tuned's avoidable collisions (hit by ob2 at 17.9 s, every option predicted
-  // to collide; results/README.md), since track_keep_radius changed its run.
+  // Seed 40 was one of tuned's avoidable collisions at a population of 32 (hit by ob2 at 17.9 s,
+  // every option predicted to collide; results/README.md); at 48 all 40 reach the goal.
   TempDir d;
   const auto rows = batch(d, "scenarios/paper-three-dynamic.yaml --seeds 1-40 --modes hybrid --set planner.profile=tuned", 40);
   int goals = 0;
@@ -173,11 +180,13 @@ TEST_CASE("a trajectory that ends outside the goal region is replanned, not wait
   // Adjust's offsets move a trajectory's end with the rest of it. On these seeds (profile tuned)
   // the last trajectory ended 0.20-0.28 m from the goal, just outside its 0.2 m tolerance, and
   // the robot stood there until the run's timeout: nothing was left to switch to. Without
-  // skip_tight_knots, added to the profile later, so that the runs stay those of the failure.
+  // skip_tight_knots, added to the profile later, and at the search of the time, so that the
+  // runs stay those of the failure.
   TempDir d;
   const auto rows = batch(d,
                           "scenarios/paper-three-dynamic.yaml --seeds 1885-1887 --modes hybrid --set planner.profile=tuned "
-                          "--set planner.skip_tight_knots=false",
+                          "--set planner.skip_tight_knots=false" +
+                              std::string(kSearchOfTheSeeds),
                           3);
   for (const auto& row : rows) {
     INFO("seed " << row["seed"] << ": " << row["outcome"] << ", " << row["goal_error"] << " m from the goal");

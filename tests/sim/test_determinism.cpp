@@ -44,16 +44,16 @@ TEST_CASE("golden trace hash of the paper scenario with the RAMP-H planner", "[d
 
 TEST_CASE("golden trace hash of the tuned profile", "[determinism]") {
   const auto r = run_scenario(load("paper-three-dynamic.yaml", {"planner.profile=tuned"}));
-  CHECK(r.summary.trace_hash == "bbc1edf330381d72");
+  CHECK(r.summary.trace_hash == "2d85bde7f2b89c35");
   const auto h = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=holonomic", "planner.profile=tuned"}));
-  CHECK(h.summary.trace_hash == "49147a91f3a012d1");
+  CHECK(h.summary.trace_hash == "6f15c545a2be1cbb");
 }
 
 TEST_CASE("a profile sets its keys unless a key is given later", "[determinism]") {
   // paper-three-dynamic.yaml says population: 3; a --set profile comes after the file.
   const auto tuned = load("paper-three-dynamic.yaml", {"planner.profile=tuned"});
-  CHECK(tuned.planner.population == 32);
-  CHECK(tuned.planner.modify.children_per_cycle == 40);
+  CHECK(tuned.planner.population == 48);
+  CHECK(tuned.planner.modify.children_per_cycle == 60);
   CHECK(tuned.planner.collision.margin_growth == 0.05);
   CHECK(tuned.planner.cost.heading_weight == 0.05);
   CHECK(tuned.planner.prediction.w_eps == 100.0);
@@ -69,9 +69,9 @@ TEST_CASE("a profile sets its keys unless a key is given later", "[determinism]"
   CHECK(dwa.planner.population == 3);
   const auto later = load("paper-three-dynamic.yaml", {"planner.profile=tuned", "planner.population=7"});
   CHECK(later.planner.population == 7);
-  CHECK(later.planner.modify.children_per_cycle == 40);
+  CHECK(later.planner.modify.children_per_cycle == 60);
   const auto earlier = load("paper-three-dynamic.yaml", {"planner.population=7", "planner.profile=tuned"});
-  CHECK(earlier.planner.population == 32);
+  CHECK(earlier.planner.population == 48);
   const auto plain = load("paper-three-dynamic.yaml");
   CHECK(plain.planner.population == 3);
   CHECK(plain.planner.modify.children_per_cycle == 3);
