@@ -4,15 +4,18 @@
 # results/budget/budget.csv (success rate, collision rate, time to goal, planning-cycle p99 per
 # scenario and budget) and budget.png (success and time to goal against the budget, the p99
 # beside). Lockstep runs: the budget is counted, so the figures are deterministic except the
-# compute times. Build first (scripts/setup.sh).
+# compute times. RAMP-H's other settings are those of PROFILE (default tuned, whose budget is
+# chosen from this sweep: the largest whose p99 stays under 1 ms); PROFILE=paper sweeps the
+# budget alone. Build first (scripts/setup.sh).
 #   scripts/budget_sweep.sh
-#   RAMP=build-x/ramp RUNS=200 BUDGETS="3:3 32:40" scripts/budget_sweep.sh
+#   RAMP=build-x/ramp RUNS=200 BUDGETS="3:3 32:40" PROFILE=paper OUT=/tmp/b scripts/budget_sweep.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 ramp="${RAMP:-build/ramp}"
 runs="${RUNS:-100}"
-budgets="${BUDGETS:-3:3 8:10 16:20 32:40 64:80 128:160}"
+budgets="${BUDGETS:-3:3 8:10 16:20 32:40 48:60 64:80 128:160}"
+profile="${PROFILE:-tuned}"
 out="${OUT:-results/budget}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
@@ -23,7 +26,7 @@ for b in $budgets; do
   echo "== population $p, children $c"
   "$ramp" batch scenarios/paper-three-dynamic.yaml scenarios/paper-one-dynamic.yaml \
     scenarios/paper-two-dynamic-one-static.yaml --runs "$runs" --modes hybrid --quiet \
-    --set planner.population="$p" --set planner.children_per_cycle="$c" --out "$work/$p-$c" --no-plots
+    --set planner.profile="$profile" --set planner.population="$p" --set planner.children_per_cycle="$c" --out "$work/$p-$c" --no-plots
 done
 
 python3 - "$work" "$out" "$budgets" <<'PY'
@@ -62,7 +65,7 @@ labels = [f"{r['population']}/{r['children_per_cycle']}" for r in rows if r["sce
 for a, title in zip(ax, ["success rate [%]", "time to goal [s] (mean, 95% CI)", "planning cycle p99 [ms] (median of runs)"]):
     a.set_xscale("log")
     a.set_xticks([r["children_per_cycle"] for r in rows if r["scenario"] == rows[0]["scenario"]])
-    a.set_xticklabels(labels)
+    a.set_xticklabels(labels, rotation=45, ha="right")
     a.set_xlabel("population / children per planning cycle")
     a.set_title(title)
     a.grid(alpha=0.3)
@@ -73,7 +76,7 @@ fig.savefig(os.path.join(out, "budget.png"), dpi=110)
 print(f"wrote {out}/budget.csv, {out}/budget.png")
 PY
 {
-  echo "command: scripts/budget_sweep.sh (RAMP=$ramp RUNS=$runs BUDGETS=\"$budgets\")"
+  echo "command: scripts/budget_sweep.sh (RAMP=$ramp RUNS=$runs BUDGETS=\"$budgets\" PROFILE=$profile)"
   echo "commit: ${RAMP_COMMIT:-$(git describe --always --dirty 2>/dev/null || echo unknown)}"
   echo "date: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
   echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //'), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
