@@ -69,9 +69,9 @@ TEST_CASE("a profile sets its keys unless a key is given later", "[determinism]"
   CHECK(dwa.planner.population == 3);
   const auto later = load("paper-three-dynamic.yaml", {"planner.profile=tuned", "planner.population=7"});
   CHECK(later.planner.population == 7);
-  CHECK(later.planner.modify.children_per_cycle == 60);
+  CHECK(later.planner.modify.children_per_cycle == tuned.planner.modify.children_per_cycle);
   const auto earlier = load("paper-three-dynamic.yaml", {"planner.population=7", "planner.profile=tuned"});
-  CHECK(earlier.planner.population == 48);
+  CHECK(earlier.planner.population == tuned.planner.population);
   const auto plain = load("paper-three-dynamic.yaml");
   CHECK(plain.planner.population == 3);
   CHECK(plain.planner.modify.children_per_cycle == 3);
