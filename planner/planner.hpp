@@ -47,6 +47,12 @@ struct ObstacleObservation {
   Footprint footprint;  ///< body frame
 };
 
+/// The prediction every planner makes of an observed obstacle: with p.edges, its centre kept
+/// inside the world's edges of `task`.
+inline Prediction predict(const ObstacleObservation& o, const PredictionParams& p, const Task& task) {
+  return Prediction(o.state, p, p.edges ? centre_box(task.region, task.region_margin, o.footprint) : CentreBox{});
+}
+
 enum class Status {
   ok,
   paused,         ///< moving is unsafe: imminent collision on the executing segment

@@ -145,6 +145,8 @@ void for_each_param(P& p, F&& f) {
     p.prediction.w_eps);
   f(ParamInfo{"prediction_turn_time", "s", "a turning obstacle is predicted on its arc this long, then straight (0: the whole horizon)", 0, 600},
     p.prediction.turn_time);
+  f(ParamInfo{"prediction_edges", "", "predicted obstacles stay inside the world's edges, sliding along one they drive into", 0, 1},
+    p.prediction.edges);
   // cost (Eq. 9-11)
   f(ParamInfo{"time_weight", "", "C1: weight of the execution time T (Eq. 9)", 0, inf}, p.cost.time_weight);
   f(ParamInfo{"time_norm", "s", "a1: normalisation of T (Eq. 9)", 1e-9, inf}, p.cost.time_norm);

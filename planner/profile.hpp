@@ -26,12 +26,13 @@ struct Profile {
 inline const std::vector<Profile>& profiles() {
   static const std::vector<Profile> p{
       {"paper", "the defaults: the paper's population of 3 and 3 children a planning cycle", {}},
-      {"tuned", "the search sized to the planning cycle's compute (p99 under 1 ms on 2 cores; a population of 64 passes it), obstacles predicted straight ahead, arcs of the turning radius instead of turns in place",
+      {"tuned", "the search sized to the planning cycle's compute (p99 under 1 ms on 2 cores; a population of 64 passes it), obstacles predicted straight ahead and inside the world's edges, arcs of the turning radius instead of turns in place",
        {{"population", 48},
         {"children_per_cycle", 60},
         {"margin_growth", 0.05},
         {"heading_weight", 0.05},
         {"prediction_w_eps", 100},
+        {"prediction_edges", 1},
         {"clearance_weight", 0.2},
         {"curve_every_knot", 1},
         {"escape_arcs", 1},

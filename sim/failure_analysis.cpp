@@ -7,7 +7,7 @@ namespace ramp::sim {
 FirstContact analyse_contact(const Contact& c, const std::vector<BodyKinematics>& before,
                              const std::vector<BodyKinematics>& after, const planner::ActivityReport& activity,
                              const std::vector<planner::ObstacleObservation>& last_sensed,
-                             const planner::PredictionParams& prediction) {
+                             const planner::PredictionParams& prediction, const planner::Task& task) {
   FirstContact f;
   f.happened = true;
   f.t = c.t;
@@ -21,7 +21,7 @@ FirstContact analyse_contact(const Contact& c, const std::vector<BodyKinematics>
   f.obstacle_w = before[c.other].w;
   for (const planner::ObstacleObservation& o : last_sensed) {
     if (o.id != c.other - 1) continue;
-    const Pose p = planner::Prediction(o.state, prediction).at(c.t);
+    const Pose p = planner::predict(o, prediction, task).at(c.t);
     const Pose& truth = after[c.other].pose;
     f.prediction_error = std::hypot(p.x - truth.x, p.y - truth.y);
     f.prediction_age = c.t - o.state.t;

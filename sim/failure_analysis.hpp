@@ -34,12 +34,12 @@ struct FirstContact {
 inline constexpr double kMispredicted = 0.1;
 
 /// The first contact from the bodies before and after the step in which it began, the planner's
-/// activity then, and the obstacles as last sensed (prediction model and parameters as the
-/// planners use them).
+/// activity then, and the obstacles as last sensed (prediction model, parameters and the world's
+/// edges of `task` as the planners use them).
 FirstContact analyse_contact(const Contact& contact, const std::vector<BodyKinematics>& before,
                              const std::vector<BodyKinematics>& after, const planner::ActivityReport& activity,
                              const std::vector<planner::ObstacleObservation>& last_sensed,
-                             const planner::PredictionParams& prediction);
+                             const planner::PredictionParams& prediction, const planner::Task& task);
 
 /// One cause of a run that did not reach the goal, "" for a goal:
 ///   wall               touched a wall or the world's edge

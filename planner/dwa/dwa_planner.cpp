@@ -70,7 +70,7 @@ Status DwaPlanner::sense(double t, const std::vector<ObstacleObservation>& obsta
   obstacles_.clear();
   std::vector<StandingObstacle> standing;
   for (const ObstacleObservation& o : obstacles) {
-    obstacles_.push_back({o.footprint, Prediction(o.state, prediction_)});
+    obstacles_.push_back({o.footprint, predict(o, prediction_, task_)});
     if (obstacles_.back().prediction.motion() == Prediction::Motion::standing)
       standing.push_back({o.footprint, o.state.pose});
   }

@@ -159,7 +159,7 @@ Status OmplPlanner::sense(double t, const std::vector<ObstacleObservation>& obst
   Impl& m = *impl_;
   ++m.stats.sensing_cycles;
   m.obstacles.clear();
-  for (const auto& o : obstacles) m.obstacles.push_back({o.footprint, Prediction(o.state, m.params.prediction)});
+  for (const auto& o : obstacles) m.obstacles.push_back({o.footprint, predict(o, m.params.prediction, m.task)});
   if (!m.started || m.at_goal || !m.has_exec || m.braking) return m.braking ? Status::paused : Status::ok;
   const double hit = m.first_hit(m.exec, t);
   m.exec_clear = std::isinf(hit);

@@ -43,9 +43,17 @@ bool back_off(const TrajectoryState& s, const EscapeParams& p, Trajectory& out) 
 
 double best_escape(const TrajectoryState& s, double horizon, const EscapeParams& p,
                    const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q, Trajectory& out) {
-  double best = -kInf;
-  if (back_off(s, p, out)) best = first_collision(out, s.t, s.t + horizon, obstacles, q);
-  if (best == kInf || !p.arcs) return best;
+  // An escape is better when it is hit later; of two that are not hit within the horizon, the
+  // one that keeps further from the obstacles (up to the query's clearance cap) is.
+  const double cap = std::max(0.0, q.clearance_cap);
+  auto score = [&](const Trajectory& traj) {
+    CollisionResult r = check_collisions(traj, s.t, s.t + horizon, s.t + horizon, obstacles, q);
+    r.clearance = std::min(r.clearance, cap);
+    return r;
+  };
+  CollisionResult best{-kInf, -kInf};
+  if (back_off(s, p, out)) best = score(out);
+  if (!p.arcs) return best.time;
   const double k = std::min(p.limits.w / p.limits.v, p.limits.min_radius > 0.0 ? 1.0 / p.limits.min_radius : kInf);
   const double curvatures[] = {0.0, 0.5 * k, -0.5 * k, k, -k};
   const int n = p.hybrid ? 5 : 1;
@@ -55,15 +63,14 @@ double best_escape(const TrajectoryState& s, double horizon, const EscapeParams&
       if (way < 0.0 && i == 0) continue;  // backing off straight: back_off's
       if (!drive(s, way * p.distance, curvatures[i], p, candidate)) continue;
       if (std::isfinite(first_collision(candidate, s.t, candidate.end_time(), {}, q))) continue;  // leaves
-      const double tc = first_collision(candidate, s.t, s.t + horizon, obstacles, q);
-      if (tc > best) {
-        best = tc;
+      const CollisionResult r = score(candidate);
+      if (r.time > best.time || (r.time == kInf && best.time == kInf && r.clearance > best.clearance)) {
+        best = r;
         std::swap(out, candidate);
-        if (best == kInf) return best;
       }
     }
   }
-  return best;
+  return best.time;
 }
 
 }  // namespace ramp::planner

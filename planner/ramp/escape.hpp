@@ -29,7 +29,9 @@ bool back_off(const TrajectoryState& s, const EscapeParams& p, Trajectory& out);
 /// straight (back_off), then with p.arcs driving on, and in hybrid mode arcs of curvature +-k/2
 /// and +-k either way (k: the tightest turn at full speed), p.distance far; with p.arcs none
 /// that leaves the free space of `q` (escapes creeping outwards one after another would take the
-/// robot into the world's edge). Its first collision [s] (+inf: none), -inf if none was built.
+/// robot into the world's edge). Of escapes not hit within the horizon, the one whose smallest
+/// predicted gap to the obstacles (up to q.clearance_cap) is largest; backing off on a tie. Its
+/// first collision [s] (+inf: none), -inf if none was built.
 double best_escape(const TrajectoryState& s, double horizon, const EscapeParams& p,
                    const std::vector<PredictedObstacle>& obstacles, const CollisionQuery& q, Trajectory& out);
 

@@ -607,7 +607,7 @@ Status RampPlanner::sense(double t, const std::vector<ObstacleObservation>& obst
   Impl& m = *impl_;
   ++m.stats.sensing_cycles;
   m.obstacles.clear();
-  for (const auto& o : obstacles) m.obstacles.push_back({o.footprint, Prediction(o.state, m.params.prediction)});
+  for (const auto& o : obstacles) m.obstacles.push_back({o.footprint, predict(o, m.params.prediction, m.task)});
   m.bins.fill(m.obstacles, m.params.trajectory.dt);
   if (!m.started || m.at_goal || !m.has_exec) return Status::ok;
 

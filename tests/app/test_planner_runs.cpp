@@ -38,9 +38,11 @@ std::vector<nlohmann::json> batch(const TempDir& d, const std::string& args, std
   return rows;
 }
 
-/// The search `tuned` had (population 32, 40 children a cycle) when the seeds of the regression
-/// tests below were found: a larger search runs those seeds differently, so they pin it.
-const char* const kSearchOfTheSeeds = " --set planner.population=32 --set planner.children_per_cycle=40";
+/// The search `tuned` had (population 32, 40 children a cycle) and its predictions (through the
+/// world's edges) when the seeds of the regression tests below were found: a larger search or
+/// predictions kept inside the edges run those seeds differently, so they pin them.
+const char* const kSearchOfTheSeeds =
+    " --set planner.population=32 --set planner.children_per_cycle=40 --set planner.prediction_edges=false";
 
 /// The row of tuned hybrid's run of paper-three-dynamic on `seed`, at the search the seeds were
 /// found with, and with `sets` added.
@@ -109,8 +111,9 @@ TEST_CASE("tuned hybrid leaves a pause on a curve: no rotation in place after th
 TEST_CASE("tuned hybrid passes through rest without turning in place", "[planner][e2e]") {
   // Seeds of paper-three-dynamic on which tuned hybrid, before track_keep_radius, turned briefly
   // in place (0.001-0.003 rad at 0.11-0.15 rad/s) while passing through rest: at a knot it
-  // stopped at (126, 619), or coming out of backing off (279, 812).
-  for (const int seed : {126, 279, 619, 812}) {
+  // stopped at (126, 619), or coming out of backing off (812; 279 until escapes kept clear of
+  // the obstacles) or of a pause (236).
+  for (const int seed : {126, 236, 619, 812}) {
     const nlohmann::json row = tuned_three_dynamic(seed);
     INFO("seed " << seed << ": " << row["outcome"]);
     CHECK(row["outcome"] == "goal");

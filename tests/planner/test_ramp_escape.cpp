@@ -150,3 +150,29 @@ TEST_CASE("escapes never leave the free space, and backing off comes first when 
   }
   CHECK(cases > 30);
 }
+
+TEST_CASE("of escapes that are clear, the one that keeps furthest from the obstacles", "[planner][escape]") {
+  World w;
+  w.p.arcs = true;
+  const TrajectoryState s = at_rest(1.75, 1.75, 0.0);
+  // An obstacle standing behind-left: backing off passes 5 cm from it, clear; driving on keeps
+  // the 19 cm the robot has now.
+  const std::vector<PredictedObstacle> obs{coming(1.35, 2.25, 0.0, 0.0)};
+  Trajectory back, out;
+  REQUIRE(back_off(s, w.p, back));
+  const CollisionResult backing = check_collisions(back, s.t, s.t + 1.5, s.t + 1.5, obs, w.q);
+  REQUIRE(backing.time == kInf);
+  REQUIRE(backing.clearance == Approx(0.05).margin(1e-3));
+
+  // Gaps measured up to 0.3 m: an escape that keeps further from it than backing off does.
+  w.q.clearance_cap = 0.3;
+  CHECK(best_escape(s, 1.5, w.p, obs, w.q, out) == kInf);
+  const CollisionResult chosen = check_collisions(out, s.t, s.t + 1.5, s.t + 1.5, obs, w.q);
+  CHECK(chosen.clearance > backing.clearance + 0.1);
+  CHECK(out.end_state().x > s.x);
+
+  // Gaps not measured (only collisions matter): every clear escape ties, and backing off comes first.
+  w.q.clearance_cap = 0.0;
+  CHECK(best_escape(s, 1.5, w.p, obs, w.q, out) == kInf);
+  CHECK(out.end_state().position().isApprox(Vec2(1.35, 1.75), 1e-9));
+}

@@ -44,7 +44,7 @@ TEST_CASE("golden trace hash of the paper scenario with the RAMP-H planner", "[d
 
 TEST_CASE("golden trace hash of the tuned profile", "[determinism]") {
   const auto r = run_scenario(load("paper-three-dynamic.yaml", {"planner.profile=tuned"}));
-  CHECK(r.summary.trace_hash == "2d85bde7f2b89c35");
+  CHECK(r.summary.trace_hash == "da1f25f8dba8b8a9");
   const auto h = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=holonomic", "planner.profile=tuned"}));
   CHECK(h.summary.trace_hash == "6f15c545a2be1cbb");
 }
@@ -60,6 +60,8 @@ TEST_CASE("a profile sets its keys unless a key is given later", "[determinism]"
   CHECK(tuned.planner.tracking.keep_radius);
   CHECK_FALSE(load("paper-three-dynamic.yaml").planner.tracking.keep_radius);
   CHECK(load("paper-three-dynamic.yaml").planner.prediction.w_eps == 0.1);
+  CHECK(tuned.planner.prediction.edges);
+  CHECK_FALSE(load("paper-three-dynamic.yaml").planner.prediction.edges);
   CHECK(tuned.planner.cost.clearance_weight == 0.2);
   CHECK(tuned.planner.trajectory.curve_every_knot);
   CHECK_FALSE(load("paper-three-dynamic.yaml").planner.trajectory.curve_every_knot);
