@@ -50,7 +50,7 @@ struct ObstacleObservation {
 /// The prediction every planner makes of an observed obstacle: with p.edges, its centre kept
 /// inside the world's edges of `task`.
 inline Prediction predict(const ObstacleObservation& o, const PredictionParams& p, const Task& task) {
-  return Prediction(o.state, p, p.edges ? centre_box(task.region, task.region_margin, o.footprint) : CentreBox{});
+  return Prediction(o.state, p, centre_box(task.region, task.region_margin, o.footprint));
 }
 
 enum class Status {

@@ -198,7 +198,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
       if (contact.happened) continue;
       auto g = lock();
       contact = analyse_contact(c, rec.frames[rec.frames.size() - 2].bodies, rec.frames.back().bodies,
-                                planner.activity(t), observations, sc.planner.prediction, planner_setup(sc).task);
+                                planner.activity(t), observations, sc.planner.prediction, task_of(sc));
     }
 
     if (opt.realtime) std::this_thread::sleep_until(wall0 + std::chrono::duration<double>(t1));

@@ -6,16 +6,22 @@
 
 namespace ramp::sim {
 
+planner::Task task_of(const Scenario& sc) {
+  planner::Task t;
+  t.region = Vec2(sc.world.size[0], sc.world.size[1]);
+  t.region_margin = sc.world.walls ? 0.0 : sc.world.margin;
+  t.goal = sc.robot.goal;
+  t.has_goal_theta = sc.robot.has_goal_theta;
+  t.goal_theta = sc.robot.goal_theta;
+  t.goal_tolerance = sc.robot.goal_tolerance;
+  return t;
+}
+
 planner::PlannerSetup planner_setup(const Scenario& sc) {
   planner::PlannerSetup s;
   s.params = sc.planner;
   s.robot = planner::RobotModel{sc.robot.shape.footprint(), sc.robot.limits, sc.robot.wheel_base};
-  s.task.region = Vec2(sc.world.size[0], sc.world.size[1]);
-  s.task.region_margin = sc.world.walls ? 0.0 : sc.world.margin;
-  s.task.goal = sc.robot.goal;
-  s.task.has_goal_theta = sc.robot.has_goal_theta;
-  s.task.goal_theta = sc.robot.goal_theta;
-  s.task.goal_tolerance = sc.robot.goal_tolerance;
+  s.task = task_of(sc);
   s.seed = sc.seed;
   const planner::PlannerEntry* entry = planner::find_planner(sc.planner.mode);
   if (entry && entry->clairvoyant) s.future = record_obstacle_future(sc);

@@ -12,6 +12,9 @@
 
 namespace ramp::sim {
 
+/// The scenario's task: its region, the world's free margin (none inside walls) and the goal.
+planner::Task task_of(const Scenario& scenario);
+
 planner::PlannerSetup planner_setup(const Scenario& scenario);
 
 /// `clock`: seconds of a steady clock in real-time runs, empty in lockstep ones.
