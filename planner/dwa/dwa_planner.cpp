@@ -42,12 +42,11 @@ DwaPlanner::DwaPlanner(const PlannerParams& params, const RobotModel& robot, con
   query_.goal = task_.goal;
   query_.goal_radius = task_.goal_tolerance;
   query_.clearance_cap = p_.dist_cap;  // dist scores clearances above it as it: the broad phase may skip them
-  // As RAMP-H: the centre stays a footprint's radius, the safety margin and the edge clearance
-  // inside the free space around the region (inside walls, that far from them).
-  const double m =
-      task_.region_margin - robot_.footprint.radius - collision_.safety_margin - collision_.edge_clearance;
-  query_.lo = Vec2(-m, -m);
-  query_.hi = task_.region + Vec2(m, m);
+  // As RAMP-H's, the centre keeps off walls and the world's edge.
+  const CentreBounds b =
+      centre_bounds(task_, robot_.footprint.radius, collision_.safety_margin, collision_.edge_clearance);
+  query_.lo = b.lo;
+  query_.hi = b.hi;
   const Vec2 reach(kGridBeyondRegion, kGridBeyondRegion);
   nav_lo_ = query_.lo.cwiseMax(-reach);
   nav_hi_ = query_.hi.cwiseMin(task_.region + reach);

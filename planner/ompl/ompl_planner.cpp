@@ -25,11 +25,10 @@ CollisionQuery make_query(const OmplParams& p, bool exact, const RobotModel& rob
   q.margin_growth = p.margin_growth;
   q.goal = task.goal;
   q.goal_radius = task.goal_tolerance;
-  // The centre stays a footprint's radius, the safety margin and the edge clearance inside the
-  // free space around the region: inside walls, that far from them.
-  const double m = task.region_margin - robot.footprint.radius - p.safety_margin - p.edge_clearance;
-  q.lo = Vec2(-m, -m);
-  q.hi = task.region + Vec2(m, m);
+  // The centre keeps off walls and the world's edge, as RAMP-H's and DWA's.
+  const CentreBounds b = centre_bounds(task, robot.footprint.radius, p.safety_margin, p.edge_clearance);
+  q.lo = b.lo;
+  q.hi = b.hi;
   return q;
 }
 

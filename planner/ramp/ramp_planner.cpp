@@ -64,11 +64,10 @@ class RampPlanner::Impl {
     // Gaps the clearance cost ignores need not be measured (the broad phase skips them).
     query.clearance_cap = p.cost.clearance_weight > 0.0 ? p.cost.clearance_distance : 0.0;
     query.bins = &bins;  // filled at each sensing cycle with the obstacles
-    // The centre stays a footprint's radius, the safety margin and the edge clearance inside
-    // the free space around the region: inside walls, that far from them.
-    const double m = t.region_margin - r.footprint.radius - p.collision.safety_margin - p.collision.edge_clearance;
-    query.lo = Vec2(-m, -m);
-    query.hi = t.region + Vec2(m, m);
+    // The centre keeps off walls and the world's edge.
+    const CentreBounds b = centre_bounds(t, r.footprint.radius, p.collision.safety_margin, p.collision.edge_clearance);
+    query.lo = b.lo;
+    query.hi = b.hi;
     // Knots where the robot's centre may be: in the region, and inside walls that far from them.
     const Vec2 lo = query.lo.cwiseMax(Vec2(0.0, 0.0)), hi = query.hi.cwiseMin(t.region);
     knot_box = KnotBox(lo.cwiseMin(0.5 * (lo + hi)), hi.cwiseMax(0.5 * (lo + hi)));

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "planner/collision_checker.hpp"
+#include "planner/planner.hpp"
 #include "planner/population.hpp"
 #include "planner/rng.hpp"
 
@@ -107,6 +108,23 @@ TEST_CASE("leaving the world's free space collides, with or without obstacles", 
   const std::vector<PredictedObstacle> far{obstacle(0.0, 3.0, 0.0, 0.0)};
   CHECK(first_collision(tr, 0.0, 10.0, far, q) == Approx(3.4).margin(1e-9));
   CHECK(std::isinf(first_collision(tr, 0.0, 3.3, {}, q)));  // only within [t_a, t_b]
+}
+
+TEST_CASE("the robot's centre keeps its footprint, the margin and the edge clearance inside the edges",
+          "[collision]") {
+  Task t;  // a 3.5 m square with 1 m of free space around it
+  t.region_margin = 1.0;
+  CentreBounds b = centre_bounds(t, 0.2, 0.02, 0.05);
+  CHECK(b.lo.isApprox(Vec2(-0.73, -0.73), 1e-12));
+  CHECK(b.hi.isApprox(Vec2(4.23, 4.23), 1e-12));
+  t.region_margin = 0.0;  // inside walls along the region's border
+  b = centre_bounds(t, 0.2, 0.02, 0.05);
+  CHECK(b.lo.isApprox(Vec2(0.27, 0.27), 1e-12));
+  CHECK(b.hi.isApprox(Vec2(3.23, 3.23), 1e-12));
+  t.region_margin = std::numeric_limits<double>::infinity();  // no edges: unbounded
+  b = centre_bounds(t, 0.2, 0.02, 0.05);
+  CHECK(b.lo.x() == -std::numeric_limits<double>::infinity());
+  CHECK(b.hi.y() == std::numeric_limits<double>::infinity());
 }
 
 TEST_CASE("replacement: never the best or the kept one, infeasible only for infeasible, fitter than the worst",
