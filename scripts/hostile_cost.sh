@@ -2,7 +2,8 @@
 # What each hostile condition (scenario key `hostile:`, scenarios/README.md) costs each mode:
 # seeds 1..RUNS of paper-three-dynamic in every mode with every condition off, each alone at
 # the moderate level of scenarios/hostile-three-dynamic.yaml, and all together; one batch each
-# in OUT/<condition>/, and OUT/table.md: goal / collision / other outcomes per mode. Build first.
+# in OUT/<condition>/, OUT/table.md (goal / collision / other outcomes per mode) and
+# OUT/provenance.txt. Build first.
 #   scripts/hostile_cost.sh
 #   RUNS=20 CONDITIONS="off all" OUT=/tmp/hostile scripts/hostile_cost.sh
 # TABLE_ONLY=1 remakes OUT/table.md from the batches already in OUT.
@@ -29,15 +30,22 @@ sets_of() {
   esac
 }
 
+batches() {
+  for c in $conditions; do
+    args=(batch scenarios/paper-three-dynamic.yaml --runs "$runs" --modes "$modes" --no-plots --quiet --out "$out/$c")
+    for s in $(sets_of "$c"); do args+=(--set "$s"); done
+    if [ -n "${JOBS:-}" ]; then args+=(--jobs "$JOBS"); fi
+    "$ramp" "${args[@]}"
+  done
+}
+
 mkdir -p "$out"
 start=$(date +%s)
-for c in $conditions; do
-  if [ -n "${TABLE_ONLY:-}" ]; then break; fi
-  args=(batch scenarios/paper-three-dynamic.yaml --runs "$runs" --modes "$modes" --no-plots --quiet --out "$out/$c")
-  for s in $(sets_of "$c"); do args+=(--set "$s"); done
-  if [ -n "${JOBS:-}" ]; then args+=(--jobs "$JOBS"); fi
-  "$ramp" "${args[@]}"
-done
+if [ -z "${TABLE_ONLY:-}" ]; then
+  . scripts/provenance.sh
+  RECORD_AS="scripts/hostile_cost.sh (RAMP=$ramp RUNS=$runs MODES=$modes CONDITIONS=\"$conditions\")" \
+    run_recorded "$out" batches
+fi
 end=$(date +%s)
 
 PATH=/usr/bin:$PATH python3 - "$out" "$runs" "$((end - start))" $conditions <<'PY'

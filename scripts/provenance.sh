@@ -1,7 +1,8 @@
 # Sourced by the scripts that regenerate a folder of results/: run_recorded OUT COMMAND...
 # runs the command and writes OUT/provenance.txt (the command, the commit the binary was built
 # from, the machine, its load before and the wall time). RAMP_COMMIT names the commit (default:
-# this tree's before the run, with -dirty if it had uncommitted changes).
+# this tree's before the run, with -dirty if it had uncommitted changes); RECORD_AS, if set,
+# is the command line written (for a script that runs several commands as one function).
 run_recorded() {
   local out="$1"
   shift
@@ -13,7 +14,7 @@ run_recorded() {
   "$@"
   end=$(date +%s.%N)
   {
-    echo "command: $*"
+    echo "command: ${RECORD_AS:-$*}"
     echo "commit: $commit"
     echo "date: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
     echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //'), $(nproc) cores"
