@@ -21,13 +21,19 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$out"
 
-for b in $budgets; do
-  p="${b%%:*}" c="${b##*:}"
-  echo "== population $p, children $c"
-  "$ramp" batch scenarios/paper-three-dynamic.yaml scenarios/paper-one-dynamic.yaml \
-    scenarios/paper-two-dynamic-one-static.yaml --runs "$runs" --modes hybrid --quiet \
-    --set planner.profile="$profile" --set planner.population="$p" --set planner.children_per_cycle="$c" --out "$work/$p-$c" --no-plots
-done
+sweep() {
+  for b in $budgets; do
+    p="${b%%:*}" c="${b##*:}"
+    echo "== population $p, children $c"
+    "$ramp" batch scenarios/paper-three-dynamic.yaml scenarios/paper-one-dynamic.yaml \
+      scenarios/paper-two-dynamic-one-static.yaml --runs "$runs" --modes hybrid --quiet \
+      --set planner.profile="$profile" --set planner.population="$p" --set planner.children_per_cycle="$c" --out "$work/$p-$c" --no-plots
+  done
+}
+
+. scripts/provenance.sh
+RECORD_AS="scripts/budget_sweep.sh (RAMP=$ramp RUNS=$runs BUDGETS=\"$budgets\" PROFILE=$profile)" \
+  run_recorded "$out" sweep
 
 python3 - "$work" "$out" "$budgets" <<'PY'
 import csv, json, os, sys
@@ -75,9 +81,3 @@ fig.tight_layout()
 fig.savefig(os.path.join(out, "budget.png"), dpi=110)
 print(f"wrote {out}/budget.csv, {out}/budget.png")
 PY
-{
-  echo "command: scripts/budget_sweep.sh (RAMP=$ramp RUNS=$runs BUDGETS=\"$budgets\" PROFILE=$profile)"
-  echo "commit: ${RAMP_COMMIT:-$(git describe --always --dirty 2>/dev/null || echo unknown)}"
-  echo "date: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
-  echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //'), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
-} > "$out/provenance.txt"
