@@ -40,13 +40,11 @@ struct Task {
   double region_margin{std::numeric_limits<double>::infinity()};
 };
 
-/// Where a planner keeps the robot's centre, [lo, hi]: the footprint's radius, the safety margin
-/// and the edge clearance inside the free space around the region; inside walls, that far from
-/// them.
-struct CentreBounds {
-  Vec2 lo, hi;
-};
-inline CentreBounds centre_bounds(const Task& t, double radius, double margin, double edge_clearance) {
+/// Where a planner keeps the robot's centre: the footprint's radius, the safety margin and the
+/// edge clearance inside the free space around the region; inside walls, that far from them.
+/// (An obstacle's centre_box is the edges less its inner radius: where it can be, not where it
+/// is kept.)
+inline CentreBox centre_bounds(const Task& t, double radius, double margin, double edge_clearance) {
   const double m = t.region_margin - radius - margin - edge_clearance;
   return {Vec2(-m, -m), t.region + Vec2(m, m)};
 }

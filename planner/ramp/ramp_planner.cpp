@@ -65,7 +65,7 @@ class RampPlanner::Impl {
     query.clearance_cap = p.cost.clearance_weight > 0.0 ? p.cost.clearance_distance : 0.0;
     query.bins = &bins;  // filled at each sensing cycle with the obstacles
     // The centre keeps off walls and the world's edge.
-    const CentreBounds b = centre_bounds(t, r.footprint.radius, p.collision.safety_margin, p.collision.edge_clearance);
+    const CentreBox b = centre_bounds(t, r.footprint.radius, p.collision.safety_margin, p.collision.edge_clearance);
     query.lo = b.lo;
     query.hi = b.hi;
     // Knots where the robot's centre may be: in the region, and inside walls that far from them.

@@ -114,7 +114,7 @@ TEST_CASE("the robot's centre keeps its footprint, the margin and the edge clear
           "[collision]") {
   Task t;  // a 3.5 m square with 1 m of free space around it
   t.region_margin = 1.0;
-  CentreBounds b = centre_bounds(t, 0.2, 0.02, 0.05);
+  CentreBox b = centre_bounds(t, 0.2, 0.02, 0.05);
   CHECK(b.lo.isApprox(Vec2(-0.73, -0.73), 1e-12));
   CHECK(b.hi.isApprox(Vec2(4.23, 4.23), 1e-12));
   t.region_margin = 0.0;  // inside walls along the region's border
