@@ -32,6 +32,11 @@ struct CollisionQuery {
   /// (a trajectory that starts outside may not go further out).
   Vec2 lo{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   Vec2 hi{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  /// lo and hi from a box (a planner's centre_bounds).
+  void keep_centre_in(const CentreBox& b) {
+    lo = b.lo;
+    hi = b.hi;
+  }
   /// Gaps above this need not be measured exactly (the caller's clearance cost ignores them): a
   /// broad phase skips obstacles that stay further away. 0: only collisions matter [m].
   double clearance_cap{std::numeric_limits<double>::infinity()};

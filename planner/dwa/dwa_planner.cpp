@@ -43,10 +43,8 @@ DwaPlanner::DwaPlanner(const PlannerParams& params, const RobotModel& robot, con
   query_.goal_radius = task_.goal_tolerance;
   query_.clearance_cap = p_.dist_cap;  // dist scores clearances above it as it: the broad phase may skip them
   // As RAMP-H's, the centre keeps off walls and the world's edge.
-  const CentreBox b =
-      centre_bounds(task_, robot_.footprint.radius, collision_.safety_margin, collision_.edge_clearance);
-  query_.lo = b.lo;
-  query_.hi = b.hi;
+  query_.keep_centre_in(
+      centre_bounds(task_, robot_.footprint.radius, collision_.safety_margin, collision_.edge_clearance));
   const Vec2 reach(kGridBeyondRegion, kGridBeyondRegion);
   nav_lo_ = query_.lo.cwiseMax(-reach);
   nav_hi_ = query_.hi.cwiseMin(task_.region + reach);

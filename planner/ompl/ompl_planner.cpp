@@ -26,9 +26,7 @@ CollisionQuery make_query(const OmplParams& p, bool exact, const RobotModel& rob
   q.goal = task.goal;
   q.goal_radius = task.goal_tolerance;
   // The centre keeps off walls and the world's edge, as RAMP-H's and DWA's.
-  const CentreBox b = centre_bounds(task, robot.footprint.radius, p.safety_margin, p.edge_clearance);
-  q.lo = b.lo;
-  q.hi = b.hi;
+  q.keep_centre_in(centre_bounds(task, robot.footprint.radius, p.safety_margin, p.edge_clearance));
   return q;
 }
 

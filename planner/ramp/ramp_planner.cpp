@@ -65,9 +65,7 @@ class RampPlanner::Impl {
     query.clearance_cap = p.cost.clearance_weight > 0.0 ? p.cost.clearance_distance : 0.0;
     query.bins = &bins;  // filled at each sensing cycle with the obstacles
     // The centre keeps off walls and the world's edge.
-    const CentreBox b = centre_bounds(t, r.footprint.radius, p.collision.safety_margin, p.collision.edge_clearance);
-    query.lo = b.lo;
-    query.hi = b.hi;
+    query.keep_centre_in(centre_bounds(t, r.footprint.radius, p.collision.safety_margin, p.collision.edge_clearance));
     // Knots where the robot's centre may be: in the region, and inside walls that far from them.
     const Vec2 lo = query.lo.cwiseMax(Vec2(0.0, 0.0)), hi = query.hi.cwiseMin(t.region);
     knot_box = KnotBox(lo.cwiseMin(0.5 * (lo + hi)), hi.cwiseMax(0.5 * (lo + hi)));
