@@ -3,8 +3,10 @@
 # seeds 1..RUNS of paper-three-dynamic in every mode with every condition off, each alone at
 # the moderate level of scenarios/hostile-three-dynamic.yaml, and all together; one batch each
 # in OUT/<condition>/, OUT/table.md (goal / collision / other outcomes per mode) and
-# OUT/provenance.txt. Build first.
+# OUT/provenance.txt. RAMP-H runs with the profile PROFILE (default paper, the defaults; the
+# other modes ignore it). Build first.
 #   scripts/hostile_cost.sh
+#   PROFILE=tuned OUT=results/hostile-tuned scripts/hostile_cost.sh
 #   RUNS=20 CONDITIONS="off all" OUT=/tmp/hostile scripts/hostile_cost.sh
 # TABLE_ONLY=1 remakes OUT/table.md from the batches already in OUT.
 set -euo pipefail
@@ -15,6 +17,7 @@ runs="${RUNS:-50}"
 out="${OUT:-results/hostile}"
 modes="${MODES:-hybrid,holonomic,direct,dwa,ompl,oracle}"
 conditions="${CONDITIONS:-off dropout latency noise halts reversals jump all}"
+profile="${PROFILE:-paper}"
 
 sets_of() {
   case "$1" in
@@ -32,7 +35,8 @@ sets_of() {
 
 batches() {
   for c in $conditions; do
-    args=(batch scenarios/paper-three-dynamic.yaml --runs "$runs" --modes "$modes" --no-plots --quiet --out "$out/$c")
+    args=(batch scenarios/paper-three-dynamic.yaml --runs "$runs" --modes "$modes" --set "planner.profile=$profile"
+          --no-plots --quiet --out "$out/$c")
     for s in $(sets_of "$c"); do args+=(--set "$s"); done
     if [ -n "${JOBS:-}" ]; then args+=(--jobs "$JOBS"); fi
     "$ramp" "${args[@]}"
@@ -40,17 +44,15 @@ batches() {
 }
 
 mkdir -p "$out"
-start=$(date +%s)
 if [ -z "${TABLE_ONLY:-}" ]; then
   . scripts/provenance.sh
-  RECORD_AS="scripts/hostile_cost.sh (RAMP=$ramp RUNS=$runs MODES=$modes CONDITIONS=\"$conditions\")" \
+  RECORD_AS="scripts/hostile_cost.sh (RAMP=$ramp RUNS=$runs MODES=$modes PROFILE=$profile CONDITIONS=\"$conditions\")" \
     run_recorded "$out" batches
 fi
-end=$(date +%s)
 
-PATH=/usr/bin:$PATH python3 - "$out" "$runs" "$((end - start))" $conditions <<'PY'
+PATH=/usr/bin:$PATH python3 - "$out" "$runs" "$profile" $conditions <<'PY'
 import json, sys, collections
-out, runs, wall, conds = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
+out, runs, profile, conds = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
 rows = {}
 modes = []
 for c in conds:
@@ -61,7 +63,7 @@ for c in conds:
         if r["mode"] not in modes:
             modes.append(r["mode"])
         rows.setdefault((c, r["mode"]), collections.Counter())[r["outcome"]] += 1
-lines = [f"# Hostile conditions on paper-three-dynamic, seeds 1-{runs}", "",
+lines = [f"# Hostile conditions on paper-three-dynamic, seeds 1-{runs}, RAMP-H with profile {profile}", "",
          "goal / collision, then the other outcomes (stopped_short: the planner stopped where its odometry "
          "put the goal; timeout), per mode; each condition alone at the level of "
          "scenarios/hostile-three-dynamic.yaml, `all` together. Made by scripts/hostile_cost.sh; "
