@@ -2,13 +2,13 @@
 # What each hostile condition (scenario key `hostile:`, scenarios/README.md) costs each mode:
 # seeds 1..RUNS of paper-three-dynamic in every mode with every condition off, each alone at
 # the moderate level of scenarios/hostile-three-dynamic.yaml, and all together; one batch each
-# in OUT/<condition>/, OUT/table.md (goal / collision / other outcomes per mode) and
-# OUT/provenance.txt. RAMP-H runs with the profile PROFILE (default paper, the defaults; the
-# other modes ignore it). Build first.
+# in OUT/<condition>/ (tables.md, summary.json, runs.csv), OUT/table.md (goal / collision /
+# other outcomes per mode) and OUT/provenance.txt. RAMP-H runs with the profile PROFILE
+# (default paper, the defaults; the other modes ignore it). Build first.
 #   scripts/hostile_cost.sh
 #   PROFILE=tuned OUT=results/hostile-tuned scripts/hostile_cost.sh
 #   RUNS=20 CONDITIONS="off all" OUT=/tmp/hostile scripts/hostile_cost.sh
-# TABLE_ONLY=1 remakes OUT/table.md from the batches already in OUT.
+# TABLE_ONLY=1 (with the batches' PROFILE) remakes OUT/table.md from the runs.csv files in OUT.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -40,6 +40,7 @@ batches() {
     for s in $(sets_of "$c"); do args+=(--set "$s"); done
     if [ -n "${JOBS:-}" ]; then args+=(--jobs "$JOBS"); fi
     "$ramp" "${args[@]}"
+    rm -f "$out/$c/runs.jsonl" "$out/$c/paths.jsonl"  # runs.csv has every run's figures
   done
 }
 
@@ -51,15 +52,12 @@ if [ -z "${TABLE_ONLY:-}" ]; then
 fi
 
 PATH=/usr/bin:$PATH python3 - "$out" "$runs" "$profile" $conditions <<'PY'
-import json, sys, collections
+import csv, sys, collections
 out, runs, profile, conds = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
 rows = {}
 modes = []
 for c in conds:
-    for line in open(f"{out}/{c}/runs.jsonl"):
-        if not line.strip():
-            continue
-        r = json.loads(line)
+    for r in csv.DictReader(open(f"{out}/{c}/runs.csv")):
         if r["mode"] not in modes:
             modes.append(r["mode"])
         rows.setdefault((c, r["mode"]), collections.Counter())[r["outcome"]] += 1
