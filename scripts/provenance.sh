@@ -19,7 +19,7 @@ run_recorded() {
     echo "date: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
     echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //'), $(nproc) cores"
     echo "load average before: $load"
-    awk -v a="$start" -v b="$end" 'BEGIN { printf "wall time: %.1f s (runs, tables and plots)\n", b - a }'
+    awk -v a="$start" -v b="$end" 'BEGIN { printf "wall time: %.1f s (the command above)\n", b - a }'
   } > "$out/provenance.txt"
   cat "$out/provenance.txt"
 }
