@@ -35,6 +35,10 @@ struct ControlParams {
   /// hybrid: switch onto a trajectory that stops at its first knot to turn in place (no corner
   /// curve fits there); false: only onto trajectories that curve through it.
   bool knot_stops{true};
+  /// hybrid: where the executing trajectory's own path has no transition from the next control
+  /// cycle's start, it stays in the population as it is (staying on it is always possible);
+  /// false: that member cannot be switched onto, and any other wins the next control cycle.
+  bool keep_executing{false};
 };
 
 /// Collision checking of trajectories against predicted obstacles (Sec. III-C).
@@ -51,6 +55,9 @@ struct ImminentParams {
   double t_thresh{1.0};   ///< pause when the executing trajectory collides within this [s]
   double resume_margin{0.5};  ///< resume only when the new trajectory is clear this much longer [s]
   double replan_after{2.0};   ///< paused this long, resume on any path replanned from where it stands [s]
+  /// hybrid with arc_turns: paused replan_after or longer, a path that backing along an arc
+  /// does not clear may start with a turn in place.
+  bool turn_when_stuck{false};
   double evade_distance{0.4};  ///< paused and about to be hit: back off this far along the heading; 0: never [m]
   /// Resume only onto a trajectory that is collision-free over its whole checked portion (not
   /// only within t_thresh + resume_margin), unless standing where it is would be hit.
@@ -107,6 +114,10 @@ void for_each_param(P& p, F&& f) {
   f(ParamInfo{"knot_stops", "", "hybrid: switch onto trajectories that stop at their first knot to turn in place", 0,
               1},
     p.control.knot_stops);
+  f(ParamInfo{"keep_executing", "",
+              "hybrid: the executing trajectory stays a candidate when its path has no transition from the next control cycle (1: on)",
+              0, 1},
+    p.control.keep_executing);
   // collision checking, imminent collision, adjust
   f(ParamInfo{"safety_margin", "m", "footprints closer than this count as colliding", 0, 10},
     p.collision.safety_margin);
@@ -125,6 +136,10 @@ void for_each_param(P& p, F&& f) {
     p.imminent.resume_margin);
   f(ParamInfo{"replan_after", "s", "paused this long, resume on any path replanned from the robot's stop", 0, 600},
     p.imminent.replan_after);
+  f(ParamInfo{"turn_when_stuck", "",
+              "hybrid with arc_turns: paused replan_after or longer, a path may start with a turn in place where backing along an arc does not clear it (1: on)",
+              0, 1},
+    p.imminent.turn_when_stuck);
   f(ParamInfo{"evade_distance", "m", "paused and about to be hit where it stands: back off this far (0: never)", 0,
               10},
     p.imminent.evade_distance);

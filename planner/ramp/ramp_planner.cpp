@@ -154,6 +154,13 @@ class RampPlanner::Impl {
                                               robot.limits, params.trajectory, m.trajectory, t_switch);
       m.switchable = st == BuildStatus::ok || (st == BuildStatus::stop_at_knot && params.control.knot_stops);
       m.t_switch = t_switch;
+      if (!m.switchable && m.id == exec_id && params.control.keep_executing) {
+        // No transition onto its own path: staying on the executing trajectory is still an option.
+        m.trajectory = exec;
+        m.switchable = true;
+        m.t_switch = window_to;
+        return;
+      }
       // A switch past knots too sharp to curve through (skip_tight_knots) drops them from the path.
       if (m.switchable && m.trajectory.knots().size() < m.knots.size()) m.knots = m.trajectory.knots();
       return;
@@ -519,9 +526,22 @@ class RampPlanner::Impl {
         alt.id = m.id;
         alt.knots = m.knots;
         convert_turn_first(alt, s, arc);
-        if (!alt.switchable) continue;
-        evaluate(alt, t);
-        if (rank_less(alt.eval, m.eval)) m = std::move(alt);
+        if (alt.switchable) {
+          evaluate(alt, t);
+          if (rank_less(alt.eval, m.eval)) m = std::move(alt);
+        }
+        // Stopped indefinitely where backing along an arc finds no way: a turn in place.
+        if (!arc && no_turn_in_place() && params.imminent.turn_when_stuck && !m.eval.feasible) {
+          Member turn;
+          turn.id = m.id;
+          turn.knots = m.knots;
+          turn.knots.front() = s.position();
+          turn.switchable = rotate_then_hybrid(Path{turn.knots}, s, turn.trajectory);
+          turn.t_switch = s.t;
+          if (!turn.switchable) continue;
+          evaluate(turn, t);
+          if (rank_less(turn.eval, m.eval)) m = std::move(turn);
+        }
       }
     }
   }
