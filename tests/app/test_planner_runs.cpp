@@ -197,3 +197,42 @@ TEST_CASE("a trajectory that ends outside the goal region is replanned, not wait
     CHECK(row["time_to_goal"].get<double>() < 30.0);
   }
 }
+
+namespace {
+/// The row of tuned hybrid's run (the profile as it is) of paper-three-dynamic on `seed`, with `sets`.
+nlohmann::json tuned_now(int seed, const std::string& sets = "") {
+  TempDir d;
+  const std::string s = std::to_string(seed);
+  return batch(d, "scenarios/paper-three-dynamic.yaml --seeds " + s + "-" + s + " --modes hybrid --set planner.profile=tuned" + sets,
+               1)[0];
+}
+}  // namespace
+
+TEST_CASE("the executing trajectory stays a candidate: a robot driving away from the goal turns back", "[planner][e2e]") {
+  // On seed 258 the robot, past the goal and heading west along the top of the region, had no
+  // transition from its own plan onto its own path (the goal behind it): that member could not be
+  // switched onto, any other won each control cycle, and each turned later than the last. The
+  // robot drove west for 14 s and reached the goal in 40 s.
+  const auto without = tuned_now(258, " --set planner.keep_executing=false");
+  const auto with = tuned_now(258);
+  INFO("without: " << without["outcome"] << " " << without["time_to_goal"] << "; with: " << with["outcome"] << " "
+                   << with["time_to_goal"]);
+  REQUIRE(without["outcome"] == "goal");
+  REQUIRE(with["outcome"] == "goal");
+  CHECK(without["time_to_goal"].get<double>() > 35.0);
+  CHECK(with["time_to_goal"].get<double>() < 25.0);
+  CHECK(with["path_length"].get<double>() < without["path_length"].get<double>() - 3.0);
+}
+
+TEST_CASE("a robot paused in a corner where no arc backs it out turns in place and goes on", "[planner][e2e]") {
+  // On seed 225 the robot stands paused in the region's corner from 25 s on, facing it: every
+  // path that backs along an arc first stays predicted to collide, so it waited out the run.
+  const auto without = tuned_now(225, " --set planner.turn_when_stuck=false");
+  const auto with = tuned_now(225);
+  INFO("without: " << without["outcome"] << ", paused " << without["time_split"]["paused"] << " s; with: "
+                   << with["outcome"]);
+  CHECK(without["outcome"] == "timeout");
+  CHECK(without["time_split"]["paused"].get<double>() > 30.0);
+  CHECK(with["outcome"] == "goal");
+  CHECK(with["collisions"].get<int>() == 0);
+}
