@@ -511,7 +511,8 @@ class RampPlanner::Impl {
   /// While paused (and at the start): every path from where the robot stands; where that is
   /// predicted to collide (or would turn in place where it may not), turning first: with
   /// arc_turns, once under way, on an arc at once, and only if that collides as well and
-  /// may_turn_in_place says yes, backing along an arc (at the start: turning in place).
+  /// may_turn_in_place says yes, backing along an arc (at the start: turning in place), and with
+  /// turn_when_stuck, if that collides too, turning in place.
   void replan_from_standing(double t) {
     const TrajectoryState s = to_trajectory_state(odom);
     const bool arcs = params.trajectory.arc_turns && has_exec;
@@ -520,28 +521,24 @@ class RampPlanner::Impl {
       convert_from_state(m, s);
       evaluate(m, t);
       if (!hybrid() || std::abs(odom.v) > 1e-3) continue;
-      for (const bool arc : {true, false}) {
-        if (m.eval.feasible || (arc ? !arcs : !in_place)) continue;
+      // m's path built by `build` (which sets switchable and the trajectory) replaces m if better.
+      const auto try_instead = [&](auto&& build) {
         Member alt;
         alt.id = m.id;
         alt.knots = m.knots;
-        convert_turn_first(alt, s, arc);
-        if (alt.switchable) {
-          evaluate(alt, t);
-          if (rank_less(alt.eval, m.eval)) m = std::move(alt);
-        }
+        alt.knots.front() = s.position();
+        alt.t_switch = s.t;
+        build(alt);
+        if (!alt.switchable) return;
+        evaluate(alt, t);
+        if (rank_less(alt.eval, m.eval)) m = std::move(alt);
+      };
+      for (const bool arc : {true, false}) {
+        if (m.eval.feasible || (arc ? !arcs : !in_place)) continue;
+        try_instead([&](Member& alt) { convert_turn_first(alt, s, arc); });
         // Stopped indefinitely where backing along an arc finds no way: a turn in place.
-        if (!arc && no_turn_in_place() && params.imminent.turn_when_stuck && !m.eval.feasible) {
-          Member turn;
-          turn.id = m.id;
-          turn.knots = m.knots;
-          turn.knots.front() = s.position();
-          turn.switchable = rotate_then_hybrid(Path{turn.knots}, s, turn.trajectory);
-          turn.t_switch = s.t;
-          if (!turn.switchable) continue;
-          evaluate(turn, t);
-          if (rank_less(turn.eval, m.eval)) m = std::move(turn);
-        }
+        if (!arc && no_turn_in_place() && params.imminent.turn_when_stuck && !m.eval.feasible)
+          try_instead([&](Member& alt) { alt.switchable = rotate_then_hybrid(Path{alt.knots}, s, alt.trajectory); });
       }
     }
   }
