@@ -38,11 +38,14 @@ std::vector<nlohmann::json> batch(const TempDir& d, const std::string& args, std
   return rows;
 }
 
-/// The search `tuned` had (population 32, 40 children a cycle) and its predictions (through the
-/// world's edges) when the seeds of the regression tests below were found: a larger search or
-/// predictions kept inside the edges run those seeds differently, so they pin them.
+/// The search `tuned` had (population 32, 40 children a cycle), its predictions (through the
+/// world's edges) and its control cycles (the executing trajectory not kept where its own path
+/// had no transition; no turn in place when stuck) when the seeds of the regression tests below
+/// were found: a larger search, predictions kept inside the edges or keep_executing run those
+/// seeds differently (most no longer meet the case a test is about), so they pin them.
 const char* const kSearchOfTheSeeds =
-    " --set planner.population=32 --set planner.children_per_cycle=40 --set planner.prediction_edges=false";
+    " --set planner.population=32 --set planner.children_per_cycle=40 --set planner.prediction_edges=false"
+    " --set planner.keep_executing=false --set planner.turn_when_stuck=false";
 
 /// The row of tuned hybrid's run of paper-three-dynamic on `seed`, at the search the seeds were
 /// found with, and with `sets` added.
