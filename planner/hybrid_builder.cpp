@@ -87,7 +87,7 @@ bool append_arc_turn(Trajectory& out, const Vec2& pos, double theta, double v, c
   if (i2 < k.size() && append_corner_run(out, arc.end, v, k, i1, i2, limits, prm, chain)) return true;
   chain.truncate(2);  // no corner at K1 (or the goal): straight to K1, ending at rest
   chain.add_straight(arc.end, k[i1]);
-  if (!chain.plan(v, 0.0, limits)) return false;
+  if (!chain.plan(v, 0.0, limits, prm.joint_dw)) return false;
   chain.append_to(out, limits);
   append_remainder(out, k[i1], heading_of(k[i1] - arc.end), k, i2, limits, prm);
   if (i2 < k.size()) status = BuildStatus::stop_at_knot;
@@ -118,7 +118,7 @@ bool append_transition(Trajectory& out, const Vec2& pos, double theta, double v,
       chain.add_straight(pos, cs.x0);
       chain.add_curve(cs, ks);
       chain.add_straight(cs.x2, k[i1]);
-      if (!chain.plan(v, 0.0, limits)) continue;
+      if (!chain.plan(v, 0.0, limits, prm.joint_dw)) continue;
       chain.append_to(out, limits);
       append_remainder(out, k[i1], heading_of(g), k, i2, limits, prm);
       return true;

@@ -213,6 +213,8 @@ void for_each_param(P& p, F&& f) {
     p.trajectory.slow_curves);
   f(ParamInfo{"curve_every_knot", "", "curve through every knot where a corner fits, not only the first (hybrid)", 0, 1},
     p.trajectory.curve_every_knot);
+  f(ParamInfo{"joint_dw", "rad/s", "hybrid: largest jump of the turn rate where two pieces of a run meet (a curve and a straight, two curves): the speed there is capped at joint_dw over the jump of curvature (0: no cap)", 0, 10},
+    p.trajectory.joint_dw);
   f(ParamInfo{"skip_tight_knots", "", "hybrid switches: aim past a first knot too sharp for any curve instead of stopping there", 0, 1},
     p.trajectory.skip_tight_knots);
   f(ParamInfo{"arc_turns", "", "hybrid: curve on an arc of the turning radius where the paper turns in place (no transition or corner fits); once under way never turn in place: paused, wait replan_after for an arc out, then back along an arc onto the way", 0, 1},

@@ -26,7 +26,7 @@ struct Profile {
 inline const std::vector<Profile>& profiles() {
   static const std::vector<Profile> p{
       {"paper", "the defaults: the paper's population of 3 and 3 children a planning cycle", {}},
-      {"tuned", "the search sized to the planning cycle's compute (p99 under 1 ms on 2 cores; a population of 64 passes it), obstacles predicted straight ahead and inside the world's edges, arcs of the turning radius instead of turns in place, the executing trajectory always a candidate",
+      {"tuned", "the search sized to the planning cycle's compute (p99 under 1 ms on 2 cores; a population of 64 passes it), obstacles predicted straight ahead and inside the world's edges, arcs of the turning radius instead of turns in place, the executing trajectory always a candidate, turn-rate jumps where pieces meet kept small enough to track",
        {{"population", 48},
         {"children_per_cycle", 60},
         {"margin_growth", 0.05},
@@ -40,7 +40,8 @@ inline const std::vector<Profile>& profiles() {
         {"arc_turns", 1},
         {"track_keep_radius", 1},
         {"keep_executing", 1},
-        {"turn_when_stuck", 1}}},
+        {"turn_when_stuck", 1},
+        {"joint_dw", 0.4}}},
   };
   return p;
 }

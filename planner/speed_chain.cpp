@@ -16,6 +16,13 @@ double SpeedChain::piece_vmax(const Piece& p, const Limits& lim) {
   return p.kind == Kind::arc ? lim.w / std::abs(p.curvature) : std::numeric_limits<double>::infinity();
 }
 
+double SpeedChain::piece_curvature(const Piece& p, bool end) {
+  if (p.kind == Kind::arc) return p.curvature;
+  if (p.kind == Kind::straight) return 0.0;
+  const double s = end ? p.s1 : p.s0;  // B' x B'' is constant on a quadratic curve
+  return s > 0.0 ? p.bezier.cross() / (s * s * s) : 0.0;
+}
+
 bool SpeedChain::add_straight(const Vec2& a, const Vec2& b) {
   if (n_ == kMaxPieces) return false;
   Piece& p = p_[n_++];
@@ -50,8 +57,22 @@ bool SpeedChain::add_arc(const Vec2& a, double heading, double curvature, double
   return true;
 }
 
-bool SpeedChain::plan(double v_start, double v_end, const Limits& lim) {
+bool SpeedChain::plan(double v_start, double v_end, const Limits& lim, double joint_dw) {
   if (n_ == 0) return false;
+  double joint[kMaxPieces + 1];  // fastest speed at each inner joint (joint_dw) [m/s]
+  std::fill(joint, joint + n_ + 1, std::numeric_limits<double>::infinity());
+  if (joint_dw > 0.0) {
+    // Between the last piece before joint i and the first after it that have a length: the
+    // empty ones between pass the speed on, so their joints take the same bound.
+    for (int i = 1; i < n_; ++i) {
+      int before = i - 1, after = i;
+      while (before >= 0 && empty(p_[before])) --before;
+      while (after < n_ && empty(p_[after])) ++after;
+      if (before < 0 || after >= n_) continue;
+      const double jump = std::abs(piece_curvature(p_[after], false) - piece_curvature(p_[before], true));
+      if (jump > 1e-9) joint[i] = joint_dw / jump;
+    }
+  }
   double cap[kMaxPieces + 1];  // fastest entry speed of each piece [m/s]
   cap[n_] = v_end;
   for (int i = n_ - 1; i >= 0; --i) {
@@ -62,6 +83,7 @@ bool SpeedChain::plan(double v_start, double v_end, const Limits& lim) {
       const double ud_out = std::min(p.check.ud_max, cap[i + 1] / p.s1);
       cap[i] = p.s0 * std::min(p.check.ud_max, std::sqrt(ud_out * ud_out + 2.0 * p.check.udd_max));
     }
+    cap[i] = std::min(cap[i], joint[i]);
   }
   if (v_start < 0.0 || v_start > cap[0] * (1.0 + kSpeedTol)) return false;
   double v = std::min(v_start, cap[0]);

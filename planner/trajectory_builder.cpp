@@ -162,7 +162,7 @@ double append_remainder(Trajectory& out, Vec2 pos, double theta, const Knots& k,
       chain.clear();
       chain.add_arc(pos, theta, arc.curvature, arc.length);
       chain.add_straight(arc.end, k[i]);
-      if ((curved = chain.plan(0.0, 0.0, limits))) {
+      if ((curved = chain.plan(0.0, 0.0, limits, prm.joint_dw))) {
         chain.append_to(out, limits);
         theta = heading_of(k[i] - arc.end);
       }
@@ -248,11 +248,11 @@ bool plan_run_end(SpeedChain& chain, const Vec2& from, const Knots& k, std::size
                   double v, const Limits& limits, const TrajectoryParams& prm, RunEnd& end) {
   const int base = chain.size();
   end = add_run_end(chain, from, k, prev, next, prm.curve_every_knot, limits, prm);
-  if (chain.plan(v, 0.0, limits)) return true;
+  if (chain.plan(v, 0.0, limits, prm.joint_dw)) return true;
   if (end.end == next) return false;  // nothing curved to drop
   chain.truncate(base);
   end = add_run_end(chain, from, k, prev, next, false, limits, prm);
-  return chain.plan(v, 0.0, limits);
+  return chain.plan(v, 0.0, limits, prm.joint_dw);
 }
 
 void append_run(Trajectory& out, const SpeedChain& chain, const Knots& k, const RunEnd& end, const Limits& limits,

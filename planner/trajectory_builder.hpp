@@ -35,6 +35,7 @@ struct TrajectoryParams {
   bool curve_every_knot{false};        ///< true: after the first corner, a corner curve at every further knot where one fits (lambda search), so the run stops only at the goal or at a knot too sharp for any curve; false (default): the paper's, the holonomic remainder after K2 [-]
   bool skip_tight_knots{false};        ///< true: a switch whose first knot K1' is too sharp for any corner curve aims past it (K2', or further while the next is too sharp as well) rather than stopping there to turn in place, when that is feasible; false (default): the paper's, stop at K1' [-]
   bool arc_turns{false};               ///< true: where the hybrid builders would turn in place once under way (no transition fits the switch, no corner the knot), an arc of the turning radius (Limits::min_radius) toward the next knot instead, entered slowed to w_max R; false (default): the paper's turn in place [-]
+  double joint_dw{0.0};                ///< > 0: where two pieces of a run meet with curvatures k1, k2, the speed is at most joint_dw / |k2 - k1|, so that the turn rate jumps by at most this there (the robot's is limited by alpha); 0 (default): the paper's, no such bound [rad/s]
   double heading_tolerance{1e-3};      ///< headings closer than this match: no transition, no rotation [rad]
   double knot_tolerance{1e-6};         ///< K0 must lie this close to the start position [m]
   double min_segment_length{1e-6};     ///< knots closer than this to the previous one are skipped [m]

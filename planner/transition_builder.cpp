@@ -103,7 +103,7 @@ bool plan_step(const Trajectory& current, double t_k, const Path& target, const 
         corner_used = c;
         return true;
       }
-    } else if (chain.plan(v, 0.0, limits)) {
+    } else if (chain.plan(v, 0.0, limits, prm.joint_dw)) {
       corner_used = -1;
       end = {tg.j1, heading_of(tg.g)};
       return true;

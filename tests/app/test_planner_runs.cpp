@@ -40,12 +40,12 @@ std::vector<nlohmann::json> batch(const TempDir& d, const std::string& args, std
 
 /// The search `tuned` had (population 32, 40 children a cycle), its predictions (through the
 /// world's edges) and its control cycles (the executing trajectory not kept where its own path
-/// had no transition; no turn in place when stuck) when the seeds of the regression tests below
-/// were found: a larger search, predictions kept inside the edges or keep_executing run those
-/// seeds differently (most no longer meet the case a test is about), so they pin them.
+/// had no transition; no turn in place when stuck; no cap on the turn rate's jumps at joints)
+/// when the seeds of the regression tests below were found: a larger search, predictions kept
+/// inside the edges, keep_executing or joint_dw run those seeds differently (most no longer meet the case a test is about), so they pin them.
 const char* const kSearchOfTheSeeds =
     " --set planner.population=32 --set planner.children_per_cycle=40 --set planner.prediction_edges=false"
-    " --set planner.keep_executing=false --set planner.turn_when_stuck=false";
+    " --set planner.keep_executing=false --set planner.turn_when_stuck=false --set planner.joint_dw=0";
 
 /// The row of tuned hybrid's run of paper-three-dynamic on `seed`, at the search the seeds were
 /// found with, and with `sets` added.
@@ -202,11 +202,15 @@ TEST_CASE("a trajectory that ends outside the goal region is replanned, not wait
 }
 
 namespace {
-/// The row of tuned hybrid's run (the profile as it is) of paper-three-dynamic on `seed`, with `sets`.
+/// The row of tuned hybrid's run of paper-three-dynamic on `seed`, with `sets`: the profile as it
+/// was when keep_executing and turn_when_stuck were added for these seeds (joint_dw, added later,
+/// runs them otherwise: both then reach the goal without either key).
 nlohmann::json tuned_now(int seed, const std::string& sets = "") {
   TempDir d;
   const std::string s = std::to_string(seed);
-  return batch(d, "scenarios/paper-three-dynamic.yaml --seeds " + s + "-" + s + " --modes hybrid --set planner.profile=tuned" + sets,
+  return batch(d,
+               "scenarios/paper-three-dynamic.yaml --seeds " + s + "-" + s +
+                   " --modes hybrid --set planner.profile=tuned --set planner.joint_dw=0" + sets,
                1)[0];
 }
 }  // namespace

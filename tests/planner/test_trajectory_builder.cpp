@@ -611,3 +611,79 @@ TEST_CASE("trajectory: skip_tight_knots aims past a first knot no curve fits, ch
   WARN("skip_tight_knots (curve_every_knot " << off.curve_every_knot << "): aimed past " << n_skipped
                                               << ", as without (no curve at K1') " << n_still_stop << ", unchanged (a curve at K1') " << n_same);
 }
+
+namespace {
+/// Largest jump of the turn rate where two segments meet, over the joints that both segments
+/// drive (not at a turn in place or a stop) [rad/s].
+double largest_joint_dw(const Trajectory& tr) {
+  double worst = 0.0;
+  const auto& seg = tr.segments();
+  for (std::size_t i = 1; i < seg.size(); ++i) {
+    if (seg[i - 1].type == SegmentType::rotate || seg[i].type == SegmentType::rotate) continue;
+    const TrajectoryState a = seg[i - 1].state_at(seg[i - 1].t_end), b = seg[i].state_at(seg[i].t_begin);
+    if (std::abs(a.v) < 1e-6) continue;  // at rest: a holonomic joint
+    worst = std::max(worst, std::abs(b.w - a.w));
+  }
+  return worst;
+}
+}  // namespace
+
+TEST_CASE("trajectory: joint_dw caps the jump of the turn rate where pieces meet, and changes no path", "[trajectory][random]") {
+  const Limits lim;
+  TrajectoryParams prm, capped;
+  prm.curve_every_knot = capped.curve_every_knot = true;
+  prm.arc_turns = capped.arc_turns = GENERATE(false, true);
+  capped.joint_dw = 0.4;
+  Rng rng(2024);
+  Trajectory a, b;
+  int both = 0, jumps = 0, slower = 0, failures = 0;
+  double worst = 0.0;
+  for (int i = 0; i < 2000 && failures < 10; ++i) {
+    const Vec2 start(rng.uniform(0.0, 3.5), rng.uniform(0.0, 3.5));
+    const Path p = random_path(rng, start);
+    const double theta = rng.below(2) == 0 ? p.segment_heading(0) : rng.uniform(-kPi, kPi);
+    const double v = rng.below(3) == 0 ? 0.0 : rng.uniform(0.0, 0.1);  // slow enough to take any joint
+    const TrajectoryState s0 = state(0.0, start.x(), start.y(), theta, v, 0.0);
+    const BuildStatus sa = build_hybrid(p, s0, lim, prm, a);
+    const BuildStatus sb = build_hybrid(p, s0, lim, capped, b);
+    if (sa == BuildStatus::invalid_input || sa == BuildStatus::no_switch || sb == BuildStatus::invalid_input ||
+        sb == BuildStatus::no_switch)
+      continue;
+    ++both;
+    std::string err;
+    test::CheckOptions o;
+    o.check_goal = true;
+    o.goal = p.knots.back();
+    o.heading_jump = capped.heading_tolerance + 1e-9;
+    o.nonholonomic_strict = sb == BuildStatus::ok;
+    o.max_curves = static_cast<int>(p.knots.size()) + 2;
+    err = test::check_trajectory(b, lim, o);
+    const double dw = largest_joint_dw(b);
+    worst = std::max(worst, dw);
+    if (dw > capped.joint_dw + 1e-6) err += " turn rate jumps by " + std::to_string(dw) + ";";
+    jumps += largest_joint_dw(a) > capped.joint_dw + 1e-6;
+    // Where both took the same pieces (the same curves: a capped run may also fit another), the
+    // cap only slows the robot down.
+    bool same = sa == sb && a.segments().size() == b.segments().size();
+    for (std::size_t k = 0; same && k < a.segments().size(); ++k) {
+      const Segment &x = a.segments()[k], &y = b.segments()[k];
+      same = x.type == y.type && x.state_at(x.t_begin).position().isApprox(y.state_at(y.t_begin).position(), 1e-9) &&
+             x.state_at(x.t_end).position().isApprox(y.state_at(y.t_end).position(), 1e-9);
+    }
+    if (same) {
+      if (b.duration() < a.duration() - 1e-9) err += " faster with the cap;";
+      slower += b.duration() > a.duration() + 1e-6;
+    }
+    if (!err.empty()) {
+      ++failures;
+      FAIL_CHECK("case " << i << ": " << describe(p, s0) << ":" << err);
+    }
+  }
+  CHECK(failures == 0);
+  // Not vacuous: without the cap the turn rate jumps by more in many runs, and the cap slows them.
+  CHECK(both > 1000);
+  CHECK(jumps > 200);
+  CHECK(slower > 200);
+  WARN("joint_dw (arc_turns " << prm.arc_turns << "): " << both << " built, " << jumps << " jump more without it, "
+                              << slower << " slower with it, largest jump with it " << worst << " rad/s");
+}

@@ -44,7 +44,7 @@ TEST_CASE("golden trace hash of the paper scenario with the RAMP-H planner", "[d
 
 TEST_CASE("golden trace hash of the tuned profile", "[determinism]") {
   const auto r = run_scenario(load("paper-three-dynamic.yaml", {"planner.profile=tuned"}));
-  CHECK(r.summary.trace_hash == "da1f25f8dba8b8a9");
+  CHECK(r.summary.trace_hash == "79db303a3ffb8301");  // joint_dw (was da1f25f8dba8b8a9)
   const auto h = run_scenario(load("paper-three-dynamic.yaml", {"planner.mode=holonomic", "planner.profile=tuned"}));
   CHECK(h.summary.trace_hash == "6f15c545a2be1cbb");
 }
