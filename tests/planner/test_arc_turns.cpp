@@ -146,14 +146,8 @@ TEST_CASE("arc_turns: random hybrid conversions and transitions keep their check
       prm.arc_turns = arcs_on;
       const BuildStatus st = build_hybrid(p, s0, lim, prm, tr);
       REQUIRE(st != BuildStatus::invalid_input);
-      std::string err;
-      test::CheckOptions o;
-      o.check_goal = true;
-      o.goal = p.knots.back();
-      o.heading_jump = prm.heading_tolerance + 1e-9;
-      o.nonholonomic_strict = st == BuildStatus::ok;
-      o.max_curves = 100;
-      err = test::check_trajectory(tr, lim, o);
+      test::CheckOptions o = test::hybrid_build_options(p.knots.back(), st, prm, 100);
+      std::string err = test::check_trajectory(tr, lim, o);
       turning[arcs_on] += turns_in_place(tr) > 0;
       if (arcs_on) {
         ++builds;

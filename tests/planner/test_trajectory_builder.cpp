@@ -367,13 +367,9 @@ TEST_CASE("trajectory: random hybrid conversions", "[trajectory][random]") {
       n_rot += st == BuildStatus::rotate_at_start;
       n_stop += st == BuildStatus::stop_at_knot;
       n_two += count(tr, SegmentType::bezier) == 2;
-      test::CheckOptions o;
-      o.check_goal = true;
-      o.goal = p.knots.back();
-      o.heading_jump = prm.heading_tolerance + 1e-9;
-      o.nonholonomic_strict = st == BuildStatus::ok;
-      if (prm.curve_every_knot) o.max_curves = static_cast<int>(p.knots.size());
-      err = test::check_trajectory(tr, lim, o);
+      err = test::check_trajectory(
+          tr, lim,
+          test::hybrid_build_options(p.knots.back(), st, prm, prm.curve_every_knot ? static_cast<int>(p.knots.size()) : 3));
       const TrajectoryState b = tr.start_state();
       if (b.position() != start || b.v != v || b.t != s0.t) err += " start state differs;";
       if (std::abs(wrap_angle(b.theta - theta)) > prm.heading_tolerance + 1e-12) err += " start heading differs;";
@@ -511,13 +507,9 @@ TEST_CASE("trajectory: random transitions pick the latest feasible step", "[traj
         const TrajectoryState a = out.state_at(t), b = cur.state_at(t);
         if ((a.position() - b.position()).norm() > 1e-12 || std::abs(a.v - b.v) > 1e-12) err << " differs from current at " << t << ";";
       }
-      test::CheckOptions o;
-      o.check_goal = true;
-      o.goal = target.knots.back();
-      o.heading_jump = prm.heading_tolerance + 1e-9;
-      o.nonholonomic_strict = st == BuildStatus::ok;
+      test::CheckOptions o = test::hybrid_build_options(
+          target.knots.back(), st, prm, prm.curve_every_knot ? static_cast<int>(p.knots.size() + target.knots.size()) : 3);
       o.nh_begin = t_switch;
-      if (prm.curve_every_knot) o.max_curves = static_cast<int>(p.knots.size() + target.knots.size());
       err << test::check_trajectory(out, lim, o);
       // The transition starts at the switch with current's state there.
       const TrajectoryState sw = cur.state_at(t_switch), so = out.state_at(t_switch + 1e-12);
@@ -651,13 +643,8 @@ TEST_CASE("trajectory: joint_dw caps the jump of the turn rate where pieces meet
       continue;
     ++both;
     std::string err;
-    test::CheckOptions o;
-    o.check_goal = true;
-    o.goal = p.knots.back();
-    o.heading_jump = capped.heading_tolerance + 1e-9;
-    o.nonholonomic_strict = sb == BuildStatus::ok;
-    o.max_curves = static_cast<int>(p.knots.size()) + 2;
-    err = test::check_trajectory(b, lim, o);
+    err = test::check_trajectory(b, lim,
+                                 test::hybrid_build_options(p.knots.back(), sb, capped, static_cast<int>(p.knots.size()) + 2));
     const double dw = largest_joint_dw(b);
     worst = std::max(worst, dw);
     if (dw > capped.joint_dw + 1e-6) err += " turn rate jumps by " + std::to_string(dw) + ";";

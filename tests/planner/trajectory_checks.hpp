@@ -46,6 +46,20 @@ struct CheckOptions {
   int max_curves{3};               ///< more Bezier curves than this is an error (curve_every_knot: any number)
 };
 
+/// The checks of a hybrid build toward `goal` that returned `st`: it ends at rest at the goal,
+/// heading jumps only within the builder's tolerance, and the non-holonomic part is strict
+/// (no stop, no turn in place) when the build needed neither; at most max_curves curves.
+inline CheckOptions hybrid_build_options(const Vec2& goal, BuildStatus st, const TrajectoryParams& prm,
+                                         int max_curves = 3) {
+  CheckOptions o;
+  o.check_goal = true;
+  o.goal = goal;
+  o.heading_jump = prm.heading_tolerance + 1e-9;
+  o.nonholonomic_strict = st == BuildStatus::ok;
+  o.max_curves = max_curves;
+  return o;
+}
+
 inline std::string check_trajectory(const Trajectory& tr, const Limits& lim, const CheckOptions& opt) {
   std::ostringstream err;
   err << std::setprecision(17);
