@@ -228,14 +228,16 @@ if(RAMP_BUILD_TESTS)
         target_compile_definitions(ramp_bridge_tests PRIVATE
           RAMP_STRAY_THREADS_LIB="$<TARGET_FILE:ramp_test_stray_threads>")
         add_dependencies(ramp_bridge_tests ramp_test_stray_threads)
-        # Tests tagged [pair] run sim-ros and the bridge, whose planning thread is busy back to
-        # back: one pair at a time, so that two never share the machine's cores.
+        # Tests tagged [pair] run sim-ros and the bridge in real time, the bridge's planning
+        # thread busy back to back: each runs alone (RUN_SERIAL), so that no other test takes
+        # the cores its odometry and commands need (under AddressSanitizer, beside another
+        # test, the odometry once arrived 0.2 s late and the bridge stopped the robot).
         catch_discover_tests(ramp_${area}_tests TEST_SPEC "~[pair]" EXTRA_ARGS ${RAMP_CATCH_ARGS}
           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
           PROPERTIES ENVIRONMENT "RAMP_BINARY=$<TARGET_FILE:ramp>")
         catch_discover_tests(ramp_${area}_tests TEST_SPEC "[pair]" EXTRA_ARGS ${RAMP_CATCH_ARGS}
           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-          PROPERTIES ENVIRONMENT "RAMP_BINARY=$<TARGET_FILE:ramp>" RESOURCE_LOCK ramp_bridge_pair)
+          PROPERTIES ENVIRONMENT "RAMP_BINARY=$<TARGET_FILE:ramp>" RUN_SERIAL TRUE)
       else()
         catch_discover_tests(ramp_${area}_tests EXTRA_ARGS ${RAMP_CATCH_ARGS}
           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
