@@ -50,6 +50,11 @@ struct BezierCurve {
   double u_r() const;                                         ///< Eq. 7 clamped to [0, 1]
   double r_min() const;                                       ///< Eq. 8 [m]; +inf when straight
   double radius(double u) const;                              ///< [m]; +inf when straight
+  /// Signed curvature at u, B' x B'' / |B'|^3 (> 0 turning left; 0 where |B'| = 0) [1/m].
+  double curvature(double u) const {
+    const double s = speed_factor(u);
+    return s > 0.0 ? cross() / (s * s * s) : 0.0;
+  }
   double heading(double u) const;                             ///< direction of B'(u) [rad]
 
   /// The robot's state at parameter u with u' [1/s], u'' [1/s^2] (t left 0).

@@ -19,8 +19,7 @@ double SpeedChain::piece_vmax(const Piece& p, const Limits& lim) {
 double SpeedChain::piece_curvature(const Piece& p, bool end) {
   if (p.kind == Kind::arc) return p.curvature;
   if (p.kind == Kind::straight) return 0.0;
-  const double s = end ? p.s1 : p.s0;  // B' x B'' is constant on a quadratic curve
-  return s > 0.0 ? p.bezier.cross() / (s * s * s) : 0.0;
+  return p.bezier.curvature(end ? 1.0 : 0.0);
 }
 
 bool SpeedChain::add_straight(const Vec2& a, const Vec2& b) {
